@@ -16,6 +16,14 @@ add_library(libsim STATIC
   src/trial_io.cpp
   src/vessel_parameters.cpp
   src/yaml_reader.cpp
+  # Planing strip theory (DESIGN.md section 8): hull sections, waves, the sectional model,
+  # calm-water attitude and calibration, added-mass estimates.
+  src/strip/hull_sections.cpp
+  src/strip/hull_file.cpp
+  src/strip/waves.cpp
+  src/strip/strip_model.cpp
+  src/strip/calm_water.cpp
+  src/strip/added_mass_estimate.cpp
 )
 add_library(PlaningKit::libsim ALIAS libsim)
 find_package(ZLIB REQUIRED GLOBAL)
