@@ -121,3 +121,10 @@ planing_add_cli_test(cli.compare.track_with_a_gap TOOL planing-compare OUT ${com
   STDERR_REGEX "track_with_gap\\.csv:8: t_s: expected no gap longer than .* got a gap of 3\\.0+ s"
   ABSENT_FILES ${compare_out}/gap/comparison.json)
 planing_add_test(test_calibration SOURCES libsim/test_calibration.cpp LIBS libsim GTest::gmock)
+
+# Planing strip theory (DESIGN.md section 8): hull sections and files, waves, the sectional
+# model, calm-water attitude and calibration, added-mass estimates.
+planing_add_test(test_strip_hull SOURCES libsim/strip/test_strip_hull.cpp LIBS libsim GTest::gmock)
+planing_add_test(test_strip_waves SOURCES libsim/strip/test_strip_waves.cpp LIBS libsim)
+planing_add_test(test_strip_model SOURCES libsim/strip/test_strip_model.cpp LIBS libsim)
+planing_add_test(test_strip_calm_water SOURCES libsim/strip/test_strip_calm_water.cpp LIBS libsim)

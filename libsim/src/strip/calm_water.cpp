@@ -18,6 +18,13 @@ constexpr double kMaxTrim = 0.44;
 // Continuation in speed when Newton from the hydrostatic start fails.
 constexpr int kContinuationSteps = 12;
 
+// A number as a message shows it (shortest form, not std::to_string's six decimals).
+std::string Number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 Eigen::Vector3d CgBody(const StripModel& model, const Loading& loading) {
   return model.BodyPoint(loading.cg_from_transom, 0.0, loading.cg_above_baseline);
 }
@@ -223,7 +230,7 @@ RunningAttitude SolveRestingAttitude(const StripModel& model, const Loading& loa
 RunningAttitude SolveRunningAttitude(const StripModel& model, const Loading& loading, double speed,
                                      const PropulsionLine& propulsion, const EquilibriumOptions& options) {
   if (!(speed > 0.0) || !std::isfinite(speed)) {
-    throw InputError("running attitude: speed: expected a speed > 0 m/s, got " + std::to_string(speed));
+    throw InputError("running attitude: speed: expected a speed > 0 m/s, got " + Number(speed));
   }
   const RunningAttitude rest = SolveRestingAttitude(model, loading, options);
   if (!rest.converged) return rest;

@@ -4,16 +4,26 @@
 #include "libsim/errors.hpp"
 #include "libsim/yaml_reader.hpp"
 
+#include <sstream>
+
 namespace libsim::strip {
 namespace {
 
 using yaml::Field;
 using yaml::Mapping;
 
+std::string Metres(double value) {
+  std::ostringstream out;
+  out << value << " m";
+  return out.str();
+}
+
 double Degrees(const yaml::Reader& reader, const Field& field, double lo, double hi) {
   const double value = reader.Number(field, "an angle in degrees");
   if (!(value >= lo && value <= hi)) {
-    reader.Fail(field, "an angle in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] deg");
+    std::ostringstream rule;
+    rule << "an angle in [" << lo << ", " << hi << "] deg";
+    reader.Fail(field, rule.str());
   }
   return DegToRad(value);
 }
@@ -39,7 +49,7 @@ HullSections ReadPrismatic(const yaml::Reader& reader, const Field& field) {
   spec.deck_height = reader.Positive(deck);
   const double chine_height = 0.5 * spec.chine_beam * std::tan(spec.deadrise);
   if (!(spec.deck_height > chine_height)) {
-    reader.Fail(deck, "a deck above the chine height " + std::to_string(chine_height) + " m");
+    reader.Fail(deck, "a deck above the chine height " + Metres(chine_height));
   }
   return PrismaticHull(spec);
 }
@@ -56,7 +66,7 @@ Station ReadStation(const yaml::Reader& reader, const Field& field) {
                                "the sides: deck_height_m (vertical sidewalls) or above_chine points");
   if (sides->key_node.Scalar() == "deck_height_m") {
     const double deck = reader.Number(*sides);
-    if (!(deck > s.ChineHeight())) reader.Fail(*sides, "a deck above the chine height " + std::to_string(s.ChineHeight()) + " m");
+    if (!(deck > s.ChineHeight())) reader.Fail(*sides, "a deck above the chine height " + Metres(s.ChineHeight()));
     s.above_chine = VerticalSides(s.chine_half_beam, deck);
   } else {
     const auto points = reader.Items(*sides, "a sequence of [half_beam_m, height_m] points");
@@ -68,7 +78,7 @@ Station ReadStation(const yaml::Reader& reader, const Field& field) {
       const auto xy = reader.Items(point, expected);
       SidePoint p{reader.NonNegative(xy[0]), reader.Number(xy[1])};
       if (!(p.height > previous)) {
-        reader.Fail(xy[1], "a height above the previous point's (or the chine's) " + std::to_string(previous) + " m");
+        reader.Fail(xy[1], "a height above the previous point's (or the chine's) " + Metres(previous));
       }
       previous = p.height;
       s.above_chine.push_back(p);

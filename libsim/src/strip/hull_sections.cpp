@@ -26,6 +26,13 @@ std::string StationName(std::size_t index, const Station& s) {
   throw HullError(out.str(), index);
 }
 
+// A number as a message shows it (shortest form, not std::to_string's six decimals).
+std::string Number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 double Lerp(double a, double b, double f) { return a + f * (b - a); }
 
 }  // namespace
@@ -78,7 +85,7 @@ void ValidateHull(const HullSections& hull) {
     if (i == 0 && s.from_transom != 0.0) Reject(i, s, "the first station at the transom, from_transom 0", s.from_transom);
     if (i > 0 && !(s.from_transom > hull.stations[i - 1].from_transom)) {
       Reject(i, s, "from_transom above the previous station's " +
-                       std::to_string(hull.stations[i - 1].from_transom), s.from_transom);
+                       Number(hull.stations[i - 1].from_transom), s.from_transom);
     }
     if (!std::isfinite(s.keel_height)) Reject(i, s, "a finite keel height", s.keel_height);
     if (!(s.chine_half_beam >= 0.0) || !std::isfinite(s.chine_half_beam)) {
@@ -100,7 +107,7 @@ void ValidateHull(const HullSections& hull) {
       // Equal heights are allowed only at a stem (zero beam), where the "side" is a point.
       const bool stem = s.chine_half_beam == 0.0 && p.half_beam == 0.0;
       if (!(p.height > previous || (stem && p.height >= previous)) || !std::isfinite(p.height)) {
-        Reject(i, s, "above-chine heights rising above " + std::to_string(previous) + " m", p.height);
+        Reject(i, s, "above-chine heights rising above " + Number(previous) + " m", p.height);
       }
       previous = p.height;
     }
@@ -124,7 +131,7 @@ HullSections PrismaticHull(const PrismaticHullSpec& spec) {
   }
   const double chine_height = 0.5 * spec.chine_beam * std::tan(spec.deadrise);
   if (!(spec.deck_height > chine_height)) {
-    reject("deck_height", "a deck above the chine height " + std::to_string(chine_height) + " m", spec.deck_height);
+    reject("deck_height", "a deck above the chine height " + Number(chine_height) + " m", spec.deck_height);
   }
   HullSections hull;
   for (double s : {0.0, spec.length}) {

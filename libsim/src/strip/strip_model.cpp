@@ -510,7 +510,15 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
       const double f_drag = 0.5 * c_dc * o.rho * hf.wetted_half_beam * hf.normal_velocity * std::abs(hf.normal_velocity);
       loads.momentum -= st.weight * f_local * hf.direction;
       loads.cross_flow -= st.weight * f_drag * hf.direction;
-      loads.added_mass += st.weight * hf.added_mass * hf.direction * hf.direction.transpose();
+      // The outer product element by element, so that the matrix is symmetric to the last bit.
+      const double scale = st.weight * hf.added_mass;
+      for (int a = 0; a < 6; ++a) {
+        for (int b = a; b < 6; ++b) {
+          const double entry = scale * (hf.direction(a) * hf.direction(b));
+          loads.added_mass(a, b) += entry;
+          if (b != a) loads.added_mass(b, a) += entry;
+        }
+      }
       dynamic -= (f_local + f_drag) * hf.direction.segment<2>(1);
       if (o.friction && hf.panel_half_beam > 0.0) {
         const double wetted = hf.panel_half_beam / st.cos_deadrise;

@@ -18,6 +18,13 @@ namespace {
   throw InputError(out.str());
 }
 
+// A number as a message shows it (shortest form, not std::to_string's six decimals).
+std::string Number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 void CheckHeightAndPeriod(const std::string& name, double hs, double tp) {
   if (!(hs > 0.0) || !std::isfinite(hs)) Reject(name + " significant height", "a height > 0 m", hs);
   if (!(tp > 0.0) || !std::isfinite(tp)) Reject(name + " peak period", "a period > 0 s", tp);
@@ -124,7 +131,7 @@ TabulatedSpectrum::TabulatedSpectrum(std::vector<double> frequencies, std::vecto
     const std::string row = "tabulated spectrum row " + std::to_string(i);
     if (!(frequencies_[i] > 0.0) || !std::isfinite(frequencies_[i])) Reject(row, "a frequency > 0 rad/s", frequencies_[i]);
     if (i > 0 && !(frequencies_[i] > frequencies_[i - 1])) {
-      Reject(row, "frequencies increasing past " + std::to_string(frequencies_[i - 1]) + " rad/s", frequencies_[i]);
+      Reject(row, "frequencies increasing past " + Number(frequencies_[i - 1]) + " rad/s", frequencies_[i]);
     }
     if (!(densities_[i] >= 0.0) || !std::isfinite(densities_[i])) Reject(row, "a density >= 0 m^2 s/rad", densities_[i]);
   }
