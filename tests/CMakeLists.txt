@@ -128,3 +128,4 @@ planing_add_test(test_strip_hull SOURCES libsim/strip/test_strip_hull.cpp LIBS l
 planing_add_test(test_strip_waves SOURCES libsim/strip/test_strip_waves.cpp LIBS libsim)
 planing_add_test(test_strip_model SOURCES libsim/strip/test_strip_model.cpp LIBS libsim)
 planing_add_test(test_strip_calm_water SOURCES libsim/strip/test_strip_calm_water.cpp LIBS libsim)
+planing_add_test(test_fridsma_calm_water SOURCES validation/test_fridsma_calm_water.cpp LIBS libsim LABEL validation)

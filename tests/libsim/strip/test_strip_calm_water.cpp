@@ -65,6 +65,33 @@ TEST(CalmWater, AtZeroSpeedWithUnitBuoyancyCoefficientTheEquilibriumIsHydrostati
   EXPECT_NEAR(-rest.loads.buoyancy(2) / std::cos(theta), loading.mass * 9.80665, 1e-6 * loading.mass * 9.80665);
 }
 
+TEST(CalmWater, Model233HullFloatsAsItsRationaleComputed) {
+  // vessels/model233_reference.md section 1 (from its own scratch computation, not this code):
+  // at rest, even keel at 0.080 m the hull displaces 17.4 kg; the 11.5 kg craft floats at
+  // 0.064 m with its centre of buoyancy 0.52 m from the transom, nearly even keel.
+  const HullDefinition def = ReadHullFile(PLANING_SOURCE_DIR "/vessels/hulls/model233_hull.yaml");
+  StripOptions o = OptionsFor(def, 200);
+  o.buoyancy_coefficient = 1.0;
+  const StripModel model(def.hull, def.reference, o);
+  auto displaced = [&](double draught, double* lcb) {
+    Vector12 x = Vector12::Zero();
+    x(2) = draught - def.reference.design_draught;
+    const StripLoads l = model.Evaluate(0.0, x, WaveField::Calm());
+    *lcb = def.reference.from_transom + l.buoyancy(4) / -l.buoyancy(2);
+    return -l.buoyancy(2) / o.gravity;
+  };
+  double lcb = 0.0;
+  // Printed to three digits: +-0.05 kg, +-0.0005 m, +-0.005 m.
+  EXPECT_NEAR(displaced(0.080, &lcb), 17.4, 0.05);
+  double lo = 0.05, hi = 0.08;
+  for (int i = 0; i < 60; ++i) (displaced(0.5 * (lo + hi), &lcb) > 11.5 ? hi : lo) = 0.5 * (lo + hi);
+  EXPECT_NEAR(0.5 * (lo + hi), 0.064, 5e-4);
+  EXPECT_NEAR(lcb, 0.52, 5e-3);
+  const RunningAttitude rest = SolveRestingAttitude(model, *def.loading);
+  ASSERT_TRUE(rest.converged) << rest.message;
+  EXPECT_LT(std::abs(RadToDeg(rest.trim)), 1.0);  // "nearly even keel": LCG 0.54 m, LCB 0.52 m
+}
+
 TEST(CalmWater, KeuningCalibrationRecoversTheCoefficientsOfAnAttitude) {
   const HullDefinition def = ReadHullFile(PLANING_SOURCE_DIR "/vessels/hulls/fridsma_20deg_model_a.yaml");
   const StripModel made(def.hull, def.reference, [&] {
