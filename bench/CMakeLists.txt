@@ -3,9 +3,10 @@ add_executable(bench_harmonic_analysis bench_harmonic_analysis.cpp)
 target_link_libraries(bench_harmonic_analysis PRIVATE libfit benchmark::benchmark)
 planing_configure_target(bench_harmonic_analysis)
 
-# libsim: right-hand-side cost of the 6-DOF model and wall time of the IMO manoeuvre set.
+# libsim: right-hand-side cost of the 6-DOF model, wall time of the IMO manoeuvre set, and the
+# cost of one evaluation of the planing strip model.
 # The vessel files are read from the source tree.
-foreach(bench bench_dynamics bench_manoeuvres)
+foreach(bench bench_dynamics bench_manoeuvres bench_strip)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE libsim benchmark::benchmark)
   target_compile_definitions(${bench} PRIVATE PLANING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -104,6 +104,8 @@ constexpr double kPi = std::numbers::pi;
 // Below this equivalent deadrise a half is flat on the water: the wedge formulas lose meaning
 // (cot(beta_h) grows without bound) and the half is taken as chine-wet once immersed.
 constexpr double kMinEquivalentDeadrise = 1.0 * kPi / 180.0;
+const double kCosMinDeadrise = std::cos(kMinEquivalentDeadrise);
+const double kSinMinDeadrise = std::sin(kMinEquivalentDeadrise);
 // cos(60 deg): beyond it the section plane is too steep to the surface for the slice picture.
 constexpr double kMinSurfaceNormalComponent = 0.5;
 // Fraction of the wetted panel half-beam at which each half's force acts (see item 3).
@@ -177,9 +179,17 @@ AreaMoments SubmergedPart(const std::vector<Eigen::Vector2d>& contour, double su
   return acc.Close();
 }
 
+// The heel of the local surface towards a half (phi_h = sigma phi_s) with its cosine, sine and
+// tangent, formed once per station from G without trigonometric calls.
+struct Heel {
+  double angle = 0.0, cos = 1.0, sin = 0.0, tan = 0.0;
+  double rate = 0.0;  // [rad/s]
+};
+
 // Wetting of one half: everything in the this-side coordinates of item 2.
 struct HalfWetting {
   double beta_h = 0.0;
+  double cos_h = 1.0;
   double c = 0.0, c_dot = 0.0;      // wetted half-beam along the surface
   double c_y = 0.0, c_y_dot = 0.0;  // body half-beam of the wetted panel
   bool chine_wet = false;
@@ -189,14 +199,15 @@ struct HalfWetting {
 // Along-surface distance from the keel's foot to the momentary waterline on the sides above the
 // chine, and its rate, or a negative distance when the waterline is below the chine.
 void SideWaterline(const std::vector<Eigen::Vector2d>& contour, std::size_t side_points,
-                   double keel_z, double d_z, double d_z_dot, double phi, double phi_dot,
+                   double keel_z, double d_z, double d_z_dot, const Heel& heel,
                    double* distance, double* rate) {
   *distance = -1.0;
   *rate = 0.0;
   const double surface_z = keel_z - d_z;
-  const double tan_phi = std::tan(phi);
-  const double cos_phi = std::cos(phi);
-  const double sin_phi = std::sin(phi);
+  const double tan_phi = heel.tan;
+  const double cos_phi = heel.cos;
+  const double sin_phi = heel.sin;
+  const double phi_dot = heel.rate;
   // Rate of a point's depth below the moving line: g = z - surface_z + tan(phi) y.
   auto depth_rate = [&](const Eigen::Vector2d& p) { return d_z_dot + p.x() * phi_dot / (cos_phi * cos_phi); };
   auto along = [&](const Eigen::Vector2d& p) { return p.x() * cos_phi - (p.y() - keel_z) * sin_phi; };
@@ -228,19 +239,20 @@ void SideWaterline(const std::vector<Eigen::Vector2d>& contour, std::size_t side
 }
 
 HalfWetting Wetting(const StripModel::Station& st, std::size_t side_points, const StripOptions& o,
-                    double d_z, double d_z_dot, double phi, double phi_dot) {
+                    double d_z, double d_z_dot, const Heel& heel) {
   HalfWetting w;
-  const double beta_raw = st.deadrise - phi;
+  const double beta_raw = st.deadrise - heel.angle;
   const bool flat = beta_raw < kMinEquivalentDeadrise;
   w.beta_h = flat ? kMinEquivalentDeadrise : beta_raw;
-  const double beta_dot = flat ? 0.0 : -phi_dot;
-  const double cos_h = std::cos(w.beta_h);
-  const double sin_h = std::sin(w.beta_h);
+  const double beta_dot = flat ? 0.0 : -heel.rate;
+  // cos and sin of beta - phi from those of beta and phi.
+  const double cos_h = flat ? kCosMinDeadrise : st.cos_deadrise * heel.cos + st.sin_deadrise * heel.sin;
+  const double sin_h = flat ? kSinMinDeadrise : st.sin_deadrise * heel.cos - st.cos_deadrise * heel.sin;
+  w.cos_h = cos_h;
   const double c_max = st.chine_half_beam * cos_h / st.cos_deadrise;
   const double c_max_dot = -st.chine_half_beam * sin_h * beta_dot / st.cos_deadrise;
-  const double cos_phi = std::cos(phi);
-  const double d_n = d_z * cos_phi;
-  const double d_n_dot = d_z_dot * cos_phi - d_z * std::sin(phi) * phi_dot;
+  const double d_n = d_z * heel.cos;
+  const double d_n_dot = d_z_dot * heel.cos - d_z * heel.sin * heel.rate;
 
   double c_wagner = 0.0, c_wagner_dot = 0.0;
   if (!flat) {
@@ -255,7 +267,7 @@ HalfWetting Wetting(const StripModel::Station& st, std::size_t side_points, cons
     // Outside the model's range (heel beyond the deadrise): wet to the chine once any of the
     // bottom is immersed.
     const Eigen::Vector2d& chine = st.half_contour[1];
-    const bool immersed = d_n > 0.0 || DepthBelow(chine, st.keel_z - d_z, std::tan(phi)) > 0.0;
+    const bool immersed = d_n > 0.0 || DepthBelow(chine, st.keel_z - d_z, heel.tan) > 0.0;
     w.chine_wet = immersed && c_max > 0.0;
     w.ratio_to_chine = w.chine_wet ? 0.0 : -1.0;
   }
@@ -265,7 +277,7 @@ HalfWetting Wetting(const StripModel::Station& st, std::size_t side_points, cons
     w.c_dot = c_max_dot;
     if (o.above_chine == AboveChineAddedMass::kMomentaryWaterline) {
       double s = 0.0, s_dot = 0.0;
-      SideWaterline(st.half_contour, side_points, st.keel_z, d_z, d_z_dot, phi, phi_dot, &s, &s_dot);
+      SideWaterline(st.half_contour, side_points, st.keel_z, d_z, d_z_dot, heel, &s, &s_dot);
       if (s > c_max) {
         w.c = s;
         w.c_dot = s_dot;
@@ -423,8 +435,9 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
     const double g_z_dot = grad_f_dot.dot(e_z) + q * g_x - p * g_y;
     rec.keel_depth = h / g_z;
     rec.keel_depth_rate = h_dot / g_z - h * g_z_dot / (g_z * g_z);
+    const double g_yz = std::sqrt(g_y * g_y + g_z * g_z);
     rec.apparent_heel = std::atan2(g_y, g_z);
-    rec.apparent_heel_rate = (g_y_dot * g_z - g_y * g_z_dot) / (g_y * g_y + g_z * g_z);
+    rec.apparent_heel_rate = (g_y_dot * g_z - g_y * g_z_dot) / (g_yz * g_yz);
     rec.wave_elevation = w.elevation;
     const double eta_t = w.rate;
     const double eta_t_dot = w.tt + v_k.x() * w.xt + v_k.y() * w.yt;
@@ -434,11 +447,16 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
     Eigen::Vector2d area_moment = Eigen::Vector2d::Zero();
     for (int side = 0; side < 2; ++side) {
       const double sigma = side == 0 ? -1.0 : 1.0;
-      const double phi = sigma * rec.apparent_heel;
-      const double phi_dot = sigma * rec.apparent_heel_rate;
-      const HalfWetting wet = Wetting(st, side_points, o, rec.keel_depth, rec.keel_depth_rate, phi, phi_dot);
+      Heel heel;
+      heel.angle = sigma * rec.apparent_heel;
+      heel.rate = sigma * rec.apparent_heel_rate;
+      heel.cos = g_z / g_yz;
+      heel.sin = sigma * g_y / g_yz;
+      heel.tan = sigma * g_y / g_z;
+      const HalfWetting wet = Wetting(st, side_points, o, rec.keel_depth, rec.keel_depth_rate, heel);
       SectionHalf& half = rec.half[side];
       half.equivalent_deadrise = wet.beta_h;
+      half.cross_flow_coefficient = o.cross_flow_drag_factor * wet.cos_h;
       half.wetted_half_beam = wet.c;
       half.wetted_half_beam_rate = wet.c_dot;
       half.panel_half_beam = wet.c_y;
@@ -457,7 +475,7 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
       half.normal_velocity_rate = j_roll_dot * p + eta_t_dot * water_factor + eta_t * (r22_dot + st_t * r21_dot);
       half.axial_velocity = u + q * z_m - r * y_m + eta_t * r20;
 
-      const AreaMoments a = SubmergedPart(st.half_contour, surface_z, std::tan(phi));
+      const AreaMoments a = SubmergedPart(st.half_contour, surface_z, heel.tan);
       half.submerged_area = a.area;
       area_total += a.area;
       area_moment += a.area * Eigen::Vector2d(sigma * a.y, a.z);
@@ -506,8 +524,7 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
     for (int side = 0; side < 2; ++side) {
       const SectionHalf& hf = rec.half[side];
       const double f_local = hf.added_mass * hf.normal_velocity_rate + hf.added_mass_rate * hf.normal_velocity;
-      const double c_dc = o.cross_flow_drag_factor * std::cos(hf.equivalent_deadrise);
-      const double f_drag = 0.5 * c_dc * o.rho * hf.wetted_half_beam * hf.normal_velocity * std::abs(hf.normal_velocity);
+      const double f_drag = 0.5 * hf.cross_flow_coefficient * o.rho * hf.wetted_half_beam * hf.normal_velocity * std::abs(hf.normal_velocity);
       loads.momentum -= st.weight * f_local * hf.direction;
       loads.cross_flow -= st.weight * f_drag * hf.direction;
       // The outer product element by element, so that the matrix is symmetric to the last bit.

@@ -109,6 +109,7 @@ struct StripOptions {
 /// One half of one station at the evaluated state (for inspection, plots and tests).
 struct SectionHalf {
   double equivalent_deadrise = 0.0;  ///< beta_h [rad]
+  double cross_flow_coefficient = 0.0;  ///< C_Dc = 1.33 cos(beta_h) (the factor of the options)
   double wetted_half_beam = 0.0;     ///< c_h along the surface, with pile-up [m]
   double wetted_half_beam_rate = 0.0;  ///< d c_h / dt following the section [m/s]
   double panel_half_beam = 0.0;      ///< c_y: body |y| of the wetted bottom edge, <= chine [m]

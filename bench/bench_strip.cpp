@@ -1,0 +1,78 @@
+// Cost of one evaluation of the planing strip model (libsim/strip/strip_model.hpp): the force
+// 6-vector and the 6 x 6 added-mass matrix at one state, StripModel::Evaluate with a reused
+// workspace, for Fridsma's 20 deg prismatic hull (vessels/hulls/fridsma_20deg_model_a.yaml)
+// at V/sqrt(L) = 4 (3.985 m/s), 4 deg trim, heaving and pitching (w, q non-zero), in:
+//   calm        no waves;
+//   regular     a regular head wave, H/b = 0.222, lambda/L = 2 (Ghadimi et al. 2013 case 8);
+//   irregular   a Pierson-Moskowitz head sea of 200 components (Hs 0.061 m, Tp 1.39 s: K93's
+//               spectrum 2 of a 15 m craft scaled to this 1.143 m model);
+// upright (the symmetric case) and heeled by 5 deg with roll, sway and yaw rates (every branch
+// of the port/starboard split). The argument is the number of strips (20, 40, 80; the issue's
+// reference is 40). One item is one evaluation.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "libsim/conventions.hpp"
+#include "libsim/strip/calm_water.hpp"
+#include "libsim/strip/hull_file.hpp"
+#include "libsim/strip/strip_model.hpp"
+#include "libsim/strip/waves.hpp"
+
+namespace {
+
+using namespace libsim::strip;
+
+enum class Sea { kCalm, kRegular, kIrregular };
+
+WaveField MakeSea(Sea sea, double length, double beam) {
+  switch (sea) {
+    case Sea::kCalm:
+      return WaveField::Calm();
+    case Sea::kRegular:
+      return WaveField::Regular(0.222 * beam, 2.0 * length, M_PI);
+    case Sea::kIrregular: {
+      // Froude scaling of 1.10 m / 6.7 s from 15 m to 1.143 m.
+      const double scale = 15.0 / length;
+      IrregularWaveOptions o;
+      o.components = 200;
+      o.seed = 7;
+      return WaveField::Irregular(PiersonMoskowitzSpectrum(1.10 / scale, 6.7 / std::sqrt(scale)), o);
+    }
+  }
+  return WaveField::Calm();
+}
+
+void BM_StripEvaluate(benchmark::State& state, Sea sea, bool heeled) {
+  const HullDefinition def = ReadHullFile(std::string(PLANING_SOURCE_DIR) + "/vessels/hulls/fridsma_20deg_model_a.yaml");
+  const StripModel model(def.hull, def.reference, OptionsFor(def, static_cast<int>(state.range(0))));
+  const WaveField waves = MakeSea(sea, def.hull.Length(), 2.0 * def.hull.stations.front().chine_half_beam);
+  StripWorkspace workspace = model.MakeWorkspace();
+  Vector12 x = StraightRunningState(3.985, 0.0, libsim::DegToRad(4.0));
+  x(0) = 1.7;
+  x(8) += 0.05;   // w
+  x(10) = 0.2;    // q
+  if (heeled) {
+    x(3) = libsim::DegToRad(5.0);
+    x(7) = 0.1;   // v
+    x(9) = 0.3;   // p
+    x(11) = 0.1;  // r
+  }
+  double t = 0.43;
+  for (auto _ : state) {
+    const StripLoads loads = model.Evaluate(t, x, waves, &workspace);
+    benchmark::DoNotOptimize(loads.force.data());
+    benchmark::DoNotOptimize(loads.added_mass.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK_CAPTURE(BM_StripEvaluate, calm_upright, Sea::kCalm, false)->Arg(20)->Arg(40)->Arg(80);
+BENCHMARK_CAPTURE(BM_StripEvaluate, regular_upright, Sea::kRegular, false)->Arg(40);
+BENCHMARK_CAPTURE(BM_StripEvaluate, regular_heeled, Sea::kRegular, true)->Arg(40);
+BENCHMARK_CAPTURE(BM_StripEvaluate, irregular200_upright, Sea::kIrregular, false)->Arg(40);
+
+}  // namespace
+
+BENCHMARK_MAIN();
