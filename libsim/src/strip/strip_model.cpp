@@ -390,6 +390,7 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
     out << "strip model: state not finite at t = " << t << " s: " << state.transpose();
     throw NumericalError(out.str());
   }
+  if (workspace == nullptr) return Evaluate(t, state, waves);
   std::vector<SectionState>& records = workspace->sections_;
   if (records.size() != stations_.size()) records.resize(stations_.size());
 

@@ -11,6 +11,7 @@
 
 #include "libsim/conventions.hpp"
 #include "libsim/errors.hpp"
+#include "libsim/yaml_reader.hpp"
 
 namespace libsim::strip {
 namespace {
@@ -116,6 +117,18 @@ TEST(HullFile, Model233HullHasThePlanformOfItsRationale) {
   EXPECT_DOUBLE_EQ(d.loading->mass, 11.5);
   EXPECT_DOUBLE_EQ(d.reference.from_transom, 0.326);
   EXPECT_DOUBLE_EQ(d.reference.design_draught, 0.080);
+}
+
+TEST(HullFile, TheFormatDocumentsExampleParses) {
+  // The example of vessels/hulls/README.md, so that the documentation cannot go stale.
+  const std::string readme = libsim::yaml::ReadWholeFile(std::string(kHulls) + "README.md", "readme");
+  const auto start = readme.find("```yaml\n");
+  ASSERT_NE(start, std::string::npos);
+  const auto end = readme.find("```", start + 8);
+  const HullDefinition d = ParseHullFile(readme.substr(start + 8, end - start - 8), "README.md example");
+  EXPECT_EQ(d.hull.stations.size(), 3u);
+  EXPECT_DOUBLE_EQ(d.hull.Length(), 1.4);
+  EXPECT_DOUBLE_EQ(d.loading->mass, 10.0);
 }
 
 // The message of the InputError that parsing `text` throws.

@@ -247,6 +247,17 @@ TEST(StripSymmetry, HeelGivesASideForceAndARestoringRollMoment) {
   for (int i : {0, 2, 4}) EXPECT_NEAR(plus.force(i), minus.force(i), 1e-9 * plus.force.norm());
 }
 
+TEST(StripSymmetry, SwayVelocityIsDampedByTheVBottom) {
+  // Sliding to starboard loads the starboard half (V + v tan(beta)) and unloads the port one:
+  // the net normal force of the halves points to port, against the motion.
+  const HullDefinition def = ReadHullFile(PLANING_SOURCE_DIR "/vessels/hulls/fridsma_20deg_model_a.yaml");
+  const StripModel model(def.hull, def.reference, OptionsFor(def, 40));
+  Vector12 x = StraightRunningState(4.0, 0.0, DegToRad(4.0));
+  x(7) = 0.2;
+  const StripLoads l = model.Evaluate(0.0, x, WaveField::Calm());
+  EXPECT_LT(l.momentum(1) + l.cross_flow(1), 0.0);
+}
+
 TEST(StripSymmetry, RollRateIsDamped) {
   const HullDefinition def = ReadHullFile(PLANING_SOURCE_DIR "/vessels/hulls/fridsma_20deg_model_a.yaml");
   const StripModel model(def.hull, def.reference, OptionsFor(def, 40));

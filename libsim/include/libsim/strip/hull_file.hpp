@@ -4,11 +4,11 @@
 //
 //   name: Fridsma prismatic hull, 20 deg deadrise, model A
 //   source: "..."
-//   reference_point: {from_transom_m: 0.4686, above_baseline_m: 0.06, design_draught_m: 0.0486}
+//   reference_point: {from_transom_m: 0.46863, above_baseline_m: 0.0686, design_draught_m: 0.0486}
 //   loading:                     # optional; needed for the running attitude
 //     load_coefficient: 0.608    # or mass_kg
 //     lcg_from_bow_percent_length: 59   # or lcg_from_transom_m
-//     vcg_above_baseline_m: 0.06
+//     vcg_above_baseline_m: 0.0686
 //   water: {rho_kgpm3: 1000, kinematic_viscosity_m2ps: 1.0e-6}   # optional, these defaults
 //   strip_coefficients: {k_a: 0.68, a_BF: 1.01}   # optional; default Keuning's Delft parents
 //   prismatic: {length_beam_ratio: 5, chine_beam_m: 0.2286, deadrise_deg: 20, deck_height_m: 0.15}

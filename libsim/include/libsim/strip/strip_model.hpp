@@ -178,8 +178,8 @@ class StripModel {
   /// Throws InputError on an invalid hull (ValidateHull) or options (IsValid).
   StripModel(const HullSections& hull, const ReferencePoint& reference, const StripOptions& options);
 
-  /// The loads at time t [s] and `state`, in `waves`. Fills `workspace` (from MakeWorkspace)
-  /// with the per-station records. Throws NumericalError when |roll| or |pitch| relative to the
+  /// The loads at time t [s] and `state`, in `waves`. Fills `workspace` (from MakeWorkspace;
+  /// null uses a temporary one) with the per-station records. Throws NumericalError when |roll| or |pitch| relative to the
   /// local surface exceeds 60 deg or the state is not finite.
   StripLoads Evaluate(double t, const Vector12& state, const WaveField& waves,
                       StripWorkspace* workspace) const;
