@@ -1,5 +1,6 @@
 #include "libsim/strip/added_mass_estimate.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "libsim/errors.hpp"
@@ -74,6 +75,25 @@ AddedMassEstimate EstimateAddedMass(const StripModel& model, const Loading& load
     e.linear_in_speed.push_back(t);
   }
   return e;
+}
+
+std::string EstimatedTermsYaml(const AddedMassEstimate& estimate, int indent) {
+  std::ostringstream out;
+  out.precision(9);
+  for (const EstimatedTerm& t : estimate.linear_in_speed) {
+    // DESIGN.md section 4: the terms sway and yaw captive tests cannot determine say so.
+    static const char* kUndeterminable[] = {"Zwdot", "Zqdot", "Mwdot", "Mqdot", "Kpdot", "Npdot", "Ypdot"};
+    std::string source = t.source;
+    for (const char* name : kUndeterminable) {
+      if (t.name == name) source += " [not determinable from sway/yaw captive tests]";
+    }
+    for (char& c : source) {
+      if (c == '"') c = '\'';
+    }
+    out << std::string(static_cast<std::size_t>(std::max(indent, 0)), ' ') << t.name << ": {coefficients: {\"1\": "
+        << t.at_reference << ", \"dU\": " << t.slope << "}, origin: estimated, source: \"" << source << "\"}\n";
+  }
+  return out.str();
 }
 
 }  // namespace libsim::strip

@@ -14,6 +14,8 @@
 #include "libsim/conventions.hpp"
 #include "libsim/strip/added_mass_estimate.hpp"
 #include "libsim/strip/hull_file.hpp"
+#include "libsim/vessel_io.hpp"
+#include "libsim/yaml_reader.hpp"
 
 namespace libsim::strip {
 namespace {
@@ -204,6 +206,48 @@ TEST(AddedMassEstimate, RunningValuesAndTheirLineInSpeed) {
   }
   // Symmetric at every speed.
   EXPECT_DOUBLE_EQ(e.at_speeds[1].added_mass(2, 4), e.at_speeds[1].added_mass(4, 2));
+
+  // The vessel-file form loads in today's vessel reader, values and origin intact.
+  std::string text = libsim::yaml::ReadWholeFile(PLANING_SOURCE_DIR "/tests/data/vessels/planing_test_craft.yaml", "vessel");
+  const auto yvdot = text.find("    Yvdot:");
+  text.erase(yvdot, text.find('\n', yvdot) + 1 - yvdot);  // the file's own Yvdot would be a duplicate
+  text.replace(text.find("reference: {U_mps: 9.5"), 22, "reference: {U_mps: 4.0");
+  text.insert(text.find("  terms:\n") + 9, EstimatedTermsYaml(e));
+  const libsim::Vessel vessel = libsim::ParseVesselYaml(text, "with estimates");
+  int found = 0;
+  for (const libsim::HydroTerm& term : vessel.hull.terms()) {
+    for (const EstimatedTerm& t : e.linear_in_speed) {
+      if (term.name != t.name) continue;
+      ++found;
+      ASSERT_EQ(term.coefficients.size(), 2u);
+      EXPECT_NEAR(term.coefficients[0], t.at_reference, 1e-8 * std::abs(t.at_reference) + 1e-12);
+      EXPECT_NEAR(term.coefficients[1], t.slope, 1e-8 * std::abs(t.slope) + 1e-12);
+      EXPECT_EQ(term.origin, libsim::TermOrigin::kEstimated);
+      EXPECT_EQ(term.source.find("not determinable") != std::string::npos,
+                t.name == "Zwdot" || t.name == "Zqdot" || t.name == "Mwdot" || t.name == "Mqdot" ||
+                    t.name == "Kpdot" || t.name == "Npdot" || t.name == "Ypdot")
+          << t.name;
+    }
+  }
+  EXPECT_EQ(found, 13);
+}
+
+TEST(AddedMassEstimate, Model233HeaveAndPitchTermsAgreeWithItsRationale) {
+  // vessels/model233_reference.md section 6 (its own scratch computation): wedge strip theory
+  // with Keuning's k_a and pile-up pi/2 on the running wetted length at the reference attitude
+  // (3 m/s, draught 0.075 m at the COR, 4 deg) gives Zwdot -24.37 kg, Zqdot = Mwdot 4.65 kg m,
+  // Mqdot -2.43 kg m^2. The rationale interpolates k_a in the local deadrise (16-32 deg along
+  // this hull); this model takes one k_a, at the midship deadrise (0.701), for all sections as
+  // K93 does: up to 7 % above the local values on the aft body (0.651 at 16 deg), about 4 % on
+  // the added mass as a whole; hence 5 %.
+  const HullDefinition def = ReadHullFile(PLANING_SOURCE_DIR "/vessels/hulls/model233_hull.yaml");
+  const StripModel model(def.hull, def.reference, OptionsFor(def, 80));
+  const Vector12 x = StraightRunningState(3.0, 0.075 - def.reference.design_draught, DegToRad(4.0));
+  const std::vector<NamedCoefficient> c = AddedMassCoefficients(model.Evaluate(0.0, x, WaveField::Calm()).added_mass);
+  EXPECT_NEAR(c[0].value, -24.37, 0.05 * 24.37);  // Zwdot
+  EXPECT_NEAR(c[1].value, 4.65, 0.05 * 4.65);     // Zqdot
+  EXPECT_NEAR(c[2].value, 4.65, 0.05 * 4.65);     // Mwdot
+  EXPECT_NEAR(c[3].value, -2.43, 0.05 * 2.43);    // Mqdot
 }
 
 }  // namespace

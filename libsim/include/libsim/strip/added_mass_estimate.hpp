@@ -62,4 +62,10 @@ struct AddedMassEstimate {
 AddedMassEstimate EstimateAddedMass(const StripModel& model, const Loading& loading, const std::vector<double>& speeds,
                                     double reference_speed, const PropulsionLine& propulsion);
 
+/// The linear-in-speed terms as entries of a vessel file's `hull.terms` mapping, one per line,
+/// indented by `indent` spaces, in the form the vessel files use today:
+///   Zwdot: {coefficients: {"1": -25.3, "dU": 0.41}, origin: estimated, source: "..."}
+/// "dU" refers to the vessel file's `hull.reference.U_mps`, which must be `reference_speed`.
+std::string EstimatedTermsYaml(const AddedMassEstimate& estimate, int indent = 4);
+
 }  // namespace libsim::strip
