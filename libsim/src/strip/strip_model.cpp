@@ -359,6 +359,8 @@ StripModel::StripModel(const HullSections& hull, const ReferencePoint& reference
     st.half_contour.emplace_back(0.0, reference_.above_baseline - geometry.DeckHeight());
     st.weight = (j == 0 || j == n) ? 0.5 * step : step;
   }
+  straight_keel_ = std::all_of(stations_.begin(), stations_.end(),
+                               [&](const Station& st) { return st.keel_z == stations_.front().keel_z; });
 }
 
 StripModel StripModel::WithCoefficients(double added_mass_coefficient, double buoyancy_coefficient) const {
@@ -375,6 +377,7 @@ Eigen::Vector3d StripModel::BodyPoint(double from_transom, double y, double heig
 StripWorkspace StripModel::MakeWorkspace() const {
   StripWorkspace w;
   w.sections_.resize(stations_.size());
+  w.waves_.resize(stations_.size());
   return w;
 }
 
@@ -393,6 +396,8 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
   if (workspace == nullptr) return Evaluate(t, state, waves);
   std::vector<SectionState>& records = workspace->sections_;
   if (records.size() != stations_.size()) records.resize(stations_.size());
+  std::vector<WaveSample>& samples = workspace->waves_;
+  if (samples.size() != stations_.size()) samples.resize(stations_.size());
 
   const StripOptions& o = options_;
   const Eigen::Matrix3d R = RotationEarthFromBody(EulerAngles{state(3), state(4), state(5)});
@@ -409,6 +414,15 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
   const std::size_t side_points = stations_.front().half_contour.size() - 3;
   const double added_mass_scale = o.added_mass_coefficient * 0.25 * kPi * o.rho;
 
+  // The waves at the keel points: along the line of a straight keel (the stations are equally
+  // spaced), otherwise point by point.
+  const bool line = straight_keel_ && !waves.IsCalm();
+  if (line) {
+    const Eigen::Vector3d first = p_cor + R * Eigen::Vector3d(stations_.front().xi, 0.0, stations_.front().keel_z);
+    const Eigen::Vector3d step = R * Eigen::Vector3d(stations_[1].xi - stations_[0].xi, 0.0, 0.0);
+    waves.SampleLine(first.x(), first.y(), step.x(), step.y(), static_cast<int>(stations_.size()), t, samples.data());
+  }
+
   // Pass 1: the state of every station and half.
   for (std::size_t j = 0; j < stations_.size(); ++j) {
     const Station& st = stations_[j];
@@ -418,7 +432,7 @@ StripLoads StripModel::Evaluate(double t, const Vector12& state, const WaveField
     const Eigen::Vector3d r_k(st.xi, 0.0, st.keel_z);
     const Eigen::Vector3d p_k = p_cor + R * r_k;
     const Eigen::Vector3d v_k = R * (v + omega.cross(r_k));
-    const WaveSample w = waves.IsCalm() ? WaveSample{} : waves.Sample(p_k.x(), p_k.y(), t);
+    const WaveSample w = line ? samples[j] : (waves.IsCalm() ? WaveSample{} : waves.Sample(p_k.x(), p_k.y(), t));
     const Eigen::Vector3d grad_f(w.slope_x, w.slope_y, 1.0);
     const double g_x = grad_f.dot(e_x), g_y = grad_f.dot(e_y), g_z = grad_f.dot(e_z);
     if (g_z < kMinSurfaceNormalComponent * grad_f.norm()) {

@@ -197,11 +197,59 @@ WaveField WaveField::FromComponents(std::vector<WaveComponent> components) {
 }
 
 WaveField::WaveField(std::vector<WaveComponent> components) : components_(std::move(components)) {
-  for (const WaveComponent& c : components_) {
+  cos_weights_.resize(static_cast<Eigen::Index>(components_.size()), 7);
+  sin_weights_.resize(static_cast<Eigen::Index>(components_.size()), 3);
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
     double cos_chi = 0.0, sin_chi = 0.0;
     DirectionCosines(c.direction, &cos_chi, &sin_chi);
-    kx_.push_back(c.wavenumber * cos_chi);
-    ky_.push_back(c.wavenumber * sin_chi);
+    const double kx = c.wavenumber * cos_chi, ky = c.wavenumber * sin_chi, w = c.frequency, a = c.amplitude;
+    kx_.push_back(kx);
+    ky_.push_back(ky);
+    const Eigen::Index row = static_cast<Eigen::Index>(i);
+    cos_weights_.row(row) << a, a * kx * kx, a * kx * ky, a * ky * ky, a * kx * w, a * ky * w, a * w * w;
+    sin_weights_.row(row) << a * kx, a * ky, a * w;
+  }
+}
+
+void WaveField::SampleLine(double x0, double y0, double dx, double dy, int count, double t, WaveSample* out) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(components_.size());
+  if (count <= 0) return;
+  if (n == 0) {
+    for (int j = 0; j < count; ++j) out[j] = WaveSample{};
+    return;
+  }
+  // cos and sin of each component's phase at the first point, and of its advance per step.
+  Eigen::ArrayXd c(n), s(n), c_step(n), s_step(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const WaveComponent& w = components_[static_cast<std::size_t>(i)];
+    const double kx = kx_[static_cast<std::size_t>(i)], ky = ky_[static_cast<std::size_t>(i)];
+    const double chi = kx * x0 + ky * y0 - w.frequency * t + w.phase;
+    const double step = kx * dx + ky * dy;
+    c(i) = std::cos(chi);
+    s(i) = std::sin(chi);
+    c_step(i) = std::cos(step);
+    s_step(i) = std::sin(step);
+  }
+  for (int j = 0; j < count; ++j) {
+    // The sums of Sample with cos(chi) = c and sin(chi) = s, as dot products.
+    const Eigen::Matrix<double, 1, 7> with_cos = c.matrix().transpose() * cos_weights_;
+    const Eigen::Matrix<double, 1, 3> with_sin = s.matrix().transpose() * sin_weights_;
+    WaveSample& o = out[j];
+    o.elevation = with_cos(0);
+    o.xx = -with_cos(1);
+    o.xy = -with_cos(2);
+    o.yy = -with_cos(3);
+    o.xt = with_cos(4);
+    o.yt = with_cos(5);
+    o.tt = -with_cos(6);
+    o.slope_x = -with_sin(0);
+    o.slope_y = -with_sin(1);
+    o.rate = with_sin(2);
+    // Advance the phases by one step: a rotation.
+    const Eigen::ArrayXd c_next = c * c_step - s * s_step;
+    s = s * c_step + c * s_step;
+    c = c_next;
   }
 }
 

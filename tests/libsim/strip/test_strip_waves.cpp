@@ -66,6 +66,29 @@ TEST(RegularWave, DerivativesMatchFiniteDifferences) {
   EXPECT_DOUBLE_EQ(s.VerticalVelocityDown(), -s.rate);
 }
 
+TEST(IrregularWaves, SamplingAlongALineEqualsPointByPoint) {
+  IrregularWaveOptions o;
+  o.direction = DegToRad(200.0);
+  const WaveField w = WaveField::Irregular(JonswapSpectrum(0.5, 4.0), o);
+  std::vector<WaveSample> line(81);
+  w.SampleLine(1.0, -2.0, 0.03, 0.01, 81, 12.5, line.data());
+  for (int j = 0; j < 81; ++j) {
+    const WaveSample p = w.Sample(1.0 + j * 0.03, -2.0 + j * 0.01, 12.5);
+    // 80 rotations accumulate about 80 ulps of each component's amplitude.
+    const double tol = 1e-12;
+    EXPECT_NEAR(line[j].elevation, p.elevation, tol);
+    EXPECT_NEAR(line[j].slope_x, p.slope_x, tol);
+    EXPECT_NEAR(line[j].slope_y, p.slope_y, tol);
+    EXPECT_NEAR(line[j].rate, p.rate, tol);
+    EXPECT_NEAR(line[j].xx, p.xx, 10 * tol);
+    EXPECT_NEAR(line[j].xy, p.xy, 10 * tol);
+    EXPECT_NEAR(line[j].yy, p.yy, 10 * tol);
+    EXPECT_NEAR(line[j].xt, p.xt, 10 * tol);
+    EXPECT_NEAR(line[j].yt, p.yt, 10 * tol);
+    EXPECT_NEAR(line[j].tt, p.tt, 10 * tol);
+  }
+}
+
 TEST(RegularWave, EncounterFrequencyInHeadSeasIsOmegaPlusKU) {
   const WaveField w = WaveField::Regular(0.1, 2.0, kPi);
   const WaveComponent& c = w.components()[0];

@@ -170,6 +170,7 @@ class StripWorkspace {
  private:
   friend class StripModel;
   std::vector<SectionState> sections_;
+  std::vector<WaveSample> waves_;
 };
 
 /// The model: constant data (stations resampled at construction), evaluated on states.
@@ -217,6 +218,9 @@ class StripModel {
   ReferencePoint reference_;
   StripOptions options_;
   std::vector<Station> stations_;
+  // A straight keel (every station's keel at one body z): the keel points are equally spaced on
+  // a line, and the waves are sampled along it (WaveField::SampleLine).
+  bool straight_keel_ = false;
 };
 
 }  // namespace libsim::strip

@@ -16,6 +16,7 @@
 // Linear theory at the surface gives the vertical orbital velocity w_up = d eta/dt; with the
 // z-down convention of the simulator the downward orbital velocity is -d eta/dt.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -151,6 +152,11 @@ class WaveField {
   WaveSample Sample(double x, double y, double t) const;
   /// The elevation alone (cheaper).
   double Elevation(double x, double y, double t) const;
+  /// The surface at `count` equally spaced points (x0 + j dx, y0 + j dy), j = 0 .. count - 1, at
+  /// time t, into out[0 .. count - 1]: the same values as `Sample` to round-off (about count ulps),
+  /// for two sines and cosines per component instead of 2 count (the phase advances along the
+  /// line by a rotation).
+  void SampleLine(double x0, double y0, double dx, double dy, int count, double t, WaveSample* out) const;
 
   bool IsCalm() const { return components_.empty(); }
   const std::vector<WaveComponent>& components() const { return components_; }
@@ -161,6 +167,11 @@ class WaveField {
   explicit WaveField(std::vector<WaveComponent> components);
   std::vector<WaveComponent> components_;
   std::vector<double> kx_, ky_;  // k cos(chi), k sin(chi) of each component [rad/m]
+  // Amplitude times the factor of each output of SampleLine, one row per component: the
+  // outputs that go with cos(chi) (a, a kx^2, a kx ky, a ky^2, a kx omega, a ky omega,
+  // a omega^2) and with sin(chi) (a kx, a ky, a omega).
+  Eigen::Matrix<double, Eigen::Dynamic, 7> cos_weights_;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> sin_weights_;
 };
 
 /// Deep-water wave number k = omega^2 / g [rad/m] of frequency omega [rad/s].
