@@ -16,6 +16,8 @@ add_library(libsim STATIC
   src/trial_io.cpp
   src/vessel_parameters.cpp
   src/yaml_reader.cpp
+  src/equilibrium.cpp
+  src/imo_criteria.cpp
   # Planing strip theory (DESIGN.md section 8): hull sections, waves, the sectional model,
   # calm-water attitude and calibration, added-mass estimates.
   src/strip/hull_sections.cpp

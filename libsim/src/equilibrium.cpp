@@ -1,0 +1,399 @@
+#include "libsim/equilibrium.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "libsim/conventions.hpp"
+#include "libsim/errors.hpp"
+
+namespace libsim {
+namespace {
+
+using Eigen::VectorXd;
+
+// Central-difference step in the non-dimensional unknowns (all of order 1e-3 to 1): the
+// truncation error h^2 |f'''| is about 1e-12 of the residual scale, the rounding error
+// eps / h about 1e-10; either is far below what Newton's convergence needs.
+constexpr double kJacobianStep = 1e-6;
+// Nielsen (1999): initial damping tau * max(diag(J'J)); a small tau starts as Newton.
+constexpr double kInitialDamping = 1e-8;
+// A step shorter than this (relative to |z| + this) cannot change the residual any more.
+constexpr double kStagnationStep = 1e-15;
+// A craft without propulsion devices whose straight running speed comes out below this
+// fraction of the one asked for (or above its inverse) has no real equilibrium there.
+constexpr double kHeldSpeedBelow = 0.5;
+// |Omega| L / U below this is straight running, not a turn.
+constexpr double kStraightRateOfTurn = 1e-6;
+
+struct LmResult {
+  VectorXd z, r;
+  double rms = 0.0;
+  int iterations = 0;
+};
+
+double Rms(const VectorXd& r) { return r.size() == 0 ? 0.0 : std::sqrt(r.squaredNorm() / static_cast<double>(r.size())); }
+
+// Levenberg-Marquardt with Nielsen's damping update on residuals f(z) (m >= n components).
+// A step whose residual is not finite, or that throws std::domain_error (an attitude at the
+// Euler singularity), is rejected like one that does not decrease the sum of squares.
+LmResult LevenbergMarquardt(const std::function<VectorXd(const VectorXd&)>& f, VectorXd z, double tolerance,
+                            int max_iterations) {
+  auto evaluate = [&](const VectorXd& at, VectorXd* r) {
+    try {
+      *r = f(at);
+    } catch (const std::domain_error&) {
+      return false;
+    }
+    return r->allFinite();
+  };
+  LmResult out;
+  VectorXd r;
+  if (!evaluate(z, &r)) throw NumericalError("equilibrium: the residuals are not finite at the starting guess");
+  const auto n = z.size();
+  auto jacobian = [&](const VectorXd& at) {
+    Eigen::MatrixXd J(r.size(), n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      VectorXd up = at, down = at, r_up, r_down;
+      up(j) += kJacobianStep;
+      down(j) -= kJacobianStep;
+      if (!evaluate(up, &r_up) || !evaluate(down, &r_down)) {
+        throw NumericalError("equilibrium: the residuals are not finite next to the current estimate");
+      }
+      J.col(j) = (r_up - r_down) / (2.0 * kJacobianStep);
+    }
+    return J;
+  };
+  Eigen::MatrixXd J = jacobian(z);
+  Eigen::MatrixXd A = J.transpose() * J;
+  VectorXd g = J.transpose() * r;
+  double mu = kInitialDamping * std::max(A.diagonal().maxCoeff(), 1e-300);
+  double nu = 2.0;
+  int iteration = 0;
+  for (; iteration < max_iterations && Rms(r) > tolerance; ++iteration) {
+    const Eigen::MatrixXd damped = A + mu * Eigen::MatrixXd::Identity(n, n);
+    const VectorXd h = damped.ldlt().solve(-g);
+    if (!h.allFinite() || h.norm() <= kStagnationStep * (z.norm() + kStagnationStep)) break;
+    const VectorXd z_new = z + h;
+    VectorXd r_new;
+    const bool finite = evaluate(z_new, &r_new);
+    const double predicted = 0.5 * h.dot(mu * h - g);
+    const double gain = finite && predicted > 0.0 ? (0.5 * r.squaredNorm() - 0.5 * r_new.squaredNorm()) / predicted : -1.0;
+    if (gain > 0.0) {
+      z = z_new;
+      r = r_new;
+      J = jacobian(z);
+      A = J.transpose() * J;
+      g = J.transpose() * r;
+      mu *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
+      nu = 2.0;
+    } else {
+      mu *= nu;
+      nu *= 2.0;
+    }
+  }
+  out.z = z;
+  out.r = r;
+  out.rms = Rms(r);
+  out.iterations = iteration;
+  return out;
+}
+
+// The equations' names for error messages, in residual order.
+std::string DescribeResiduals(const std::vector<std::string>& names, const VectorXd& r) {
+  std::ostringstream s;
+  s.precision(3);
+  for (std::size_t i = 0; i < names.size(); ++i) s << (i ? ", " : "") << names[i] << " " << r(static_cast<Eigen::Index>(i));
+  return s.str();
+}
+
+// Residual rows shared by both states: body accelerations of the active dofs and the earth
+// z rate, scaled.
+void AccelerationResiduals(const Dynamics& dynamics, const Vector12& x, double delta, double U, double L,
+                           std::vector<double>* out, std::vector<std::string>* names) {
+  const Vessel& vessel = dynamics.vessel();
+  const Vector12 dx = dynamics.Derivative(x, delta);
+  static const char* kNames[] = {"surge acceleration", "sway acceleration", "heave acceleration",
+                                 "roll acceleration", "pitch acceleration", "yaw acceleration"};
+  for (int i = 0; i < 6; ++i) {
+    if (!vessel.active_dofs[i]) continue;
+    const double scale = i < 3 ? U * U / L : U * U / (L * L);
+    out->push_back(dx(6 + i) / scale);
+    if (names != nullptr) names->push_back(std::string(kNames[i]) + (i < 3 ? " [U^2/L]" : " [U^2/L^2]"));
+  }
+  if (vessel.active_dofs[2]) {
+    out->push_back(dx(2) / U);
+    if (names != nullptr) names->push_back("earth z rate [U]");
+  }
+}
+
+VectorXd ToVector(const std::vector<double>& v) { return Eigen::Map<const VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
+
+}  // namespace
+
+bool EquilibriumOptions::IsValid(std::string* error) const {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    if (error != nullptr) *error = "tolerance = " + std::to_string(tolerance) + " must be finite and > 0";
+    return false;
+  }
+  if (max_iterations < 1) {
+    if (error != nullptr) *error = "max_iterations = " + std::to_string(max_iterations) + " must be >= 1";
+    return false;
+  }
+  return true;
+}
+
+double HeadingRate(const Vector12& x) {
+  return (x(10) * std::sin(x(3)) + x(11) * std::cos(x(3))) / std::cos(x(4));
+}
+
+bool CanSteer(const Vessel& vessel) {
+  if (!vessel.rudders.empty() || !vessel.waterjets.empty()) return true;
+  for (const auto& t : vessel.hull.terms()) {
+    for (const auto& f : t.monomial) {
+      if (f.variable == MotionVariable::kDelta) return true;
+    }
+  }
+  return false;
+}
+
+StraightRunning SolveStraightRunning(const Vessel& vessel, double speed, const Vector12* guess,
+                                     const EquilibriumOptions& options) {
+  if (!(speed > 0.0) || !std::isfinite(speed)) {
+    throw InputError("straight running: expected a positive speed, got " + std::to_string(speed) + " m/s");
+  }
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("equilibrium options: " + error);
+  const double L = vessel.particulars.length, U = speed;
+  const auto& dofs = vessel.active_dofs;
+  Dynamics dynamics(vessel);
+  Vector12 start = dynamics.StraightRunningState(U);
+  if (guess != nullptr) {
+    for (int i : {2, 3, 4}) if (dofs[i]) start(i) = (*guess)(i);
+    for (int i : {0, 1, 2}) if (dofs[i]) start(6 + i) = (*guess)(6 + i);
+  }
+  // Free propulsion: one common rate for the propellers, or one common thrust for the jets.
+  std::vector<std::size_t> free_propellers, free_jets;
+  for (std::size_t i = 0; i < vessel.propellers.size(); ++i) if (vessel.propellers[i].rate == 0.0) free_propellers.push_back(i);
+  for (std::size_t i = 0; i < vessel.waterjets.size(); ++i) if (vessel.waterjets[i].thrust == 0.0) free_jets.push_back(i);
+  if (!free_propellers.empty() && !free_jets.empty()) {
+    throw InputError("straight running: vessel '" + vessel.name +
+                     "' leaves both propeller rates and waterjet thrusts to be set for the approach speed; one speed "
+                     "cannot set both: give the rates (rate_rps) or the thrusts (thrust_N) of one kind");
+  }
+  const bool free_propulsion = dofs[0] && (!free_propellers.empty() || !free_jets.empty());
+  PropulsionSetPoint base = dynamics.PropulsionForApproachSpeed(U, start);
+  double propulsion_scale = 1.0;
+  if (!free_propellers.empty()) propulsion_scale = base.propeller_rates[free_propellers.front()];
+  if (!free_jets.empty()) propulsion_scale = base.waterjet_thrusts[free_jets.front()];
+  if (!(std::abs(propulsion_scale) > 0.0)) propulsion_scale = 1.0;
+  const bool steer = CanSteer(vessel) && dofs[5];
+
+  // Unknowns, each with its scale: u v w [U], phi theta [rad], z [L], delta [rad], propulsion.
+  enum Kind { kU, kV, kW, kPhi, kTheta, kZ, kDelta, kPropulsion };
+  std::vector<std::pair<Kind, double>> unknowns;
+  if (dofs[0]) unknowns.push_back({kU, U});
+  if (dofs[1]) unknowns.push_back({kV, U});
+  if (dofs[2]) unknowns.push_back({kW, U});
+  if (dofs[3]) unknowns.push_back({kPhi, 1.0});
+  if (dofs[4]) unknowns.push_back({kTheta, 1.0});
+  if (dofs[2]) unknowns.push_back({kZ, L});
+  if (steer) unknowns.push_back({kDelta, 1.0});
+  if (free_propulsion) unknowns.push_back({kPropulsion, propulsion_scale});
+
+  struct Point {
+    Vector12 x;
+    double delta = 0.0;
+    PropulsionSetPoint propulsion;
+  };
+  auto unpack = [&](const VectorXd& z) {
+    Point p{start, 0.0, base};
+    for (std::size_t k = 0; k < unknowns.size(); ++k) {
+      const double value = z(static_cast<Eigen::Index>(k)) * unknowns[k].second;
+      switch (unknowns[k].first) {
+        case kU: p.x(6) = value; break;
+        case kV: p.x(7) = value; break;
+        case kW: p.x(8) = value; break;
+        case kPhi: p.x(3) = value; break;
+        case kTheta: p.x(4) = value; break;
+        case kZ: p.x(2) = value; break;
+        case kDelta: p.delta = value; break;
+        case kPropulsion:
+          for (auto i : free_propellers) p.propulsion.propeller_rates[i] = value;
+          for (auto i : free_jets) p.propulsion.waterjet_thrusts[i] = value;
+          break;
+      }
+    }
+    p.x.segment<3>(9).setZero();
+    return p;
+  };
+  // hold_speed: the surge equation is replaced by the speed (a craft with nothing that
+  // balances its resistance, held at the speed as if towed).
+  bool hold_speed = false;
+  double surge_residual = 0.0;
+  std::vector<std::string> names;
+  auto residuals = [&](const VectorXd& z, std::vector<std::string>* names_out) {
+    const Point p = unpack(z);
+    dynamics.SetPropulsion(p.propulsion);
+    std::vector<double> r;
+    AccelerationResiduals(dynamics, p.x, p.delta, U, L, &r, names_out);
+    if (hold_speed) {
+      surge_residual = r.front();
+      r.erase(r.begin());
+      if (names_out != nullptr) names_out->erase(names_out->begin());
+    }
+    if (free_propulsion || hold_speed) {
+      r.push_back((p.x.segment<3>(6).norm() - U) / U);
+      if (names_out != nullptr) names_out->push_back("speed - U [U]");
+    }
+    return ToVector(r);
+  };
+  VectorXd z0(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t k = 0; k < unknowns.size(); ++k) {
+    double value = 0.0;
+    switch (unknowns[k].first) {
+      case kU: value = start(6); break;
+      case kV: value = start(7); break;
+      case kW: value = start(8); break;
+      case kPhi: value = start(3); break;
+      case kTheta: value = start(4); break;
+      case kZ: value = start(2); break;
+      case kDelta: value = 0.0; break;
+      case kPropulsion: value = propulsion_scale; break;
+    }
+    z0(static_cast<Eigen::Index>(k)) = value / unknowns[k].second;
+  }
+  residuals(z0, &names);
+  LmResult solution = LevenbergMarquardt([&](const VectorXd& z) { return residuals(z, nullptr); }, z0,
+                                         options.tolerance, options.max_iterations);
+  // A craft without propellers or waterjets may still hold its speed through its hull model
+  // (MSS's Mariner, whose surge terms contain the propeller); if it does not (a bare
+  // resistance term), the only equilibrium would be at rest: hold the speed instead.
+  const bool no_propulsion = vessel.propellers.empty() && vessel.waterjets.empty();
+  auto implausible = [&](const LmResult& r) {
+    const double u = unpack(r.z).x.segment<3>(6).norm();
+    return !(r.rms <= options.tolerance) || u < kHeldSpeedBelow * U || u > U / kHeldSpeedBelow;
+  };
+  if (dofs[0] && no_propulsion && implausible(solution)) {
+    hold_speed = true;
+    names.clear();
+    residuals(z0, &names);
+    solution = LevenbergMarquardt([&](const VectorXd& z) { return residuals(z, nullptr); }, z0, options.tolerance,
+                                  options.max_iterations);
+  }
+  if (!(solution.rms <= options.tolerance)) {
+    std::ostringstream s;
+    s << "straight running of '" << vessel.name << "' at " << U << " m/s: no equilibrium found after "
+      << solution.iterations << " iterations (scaled residuals: " << DescribeResiduals(names, solution.r) << ")";
+    if (!steer && dofs[5]) s << "; the craft has nothing to steer with, so a yaw moment at zero rudder cannot be trimmed";
+    s << "; the zero-rudder approach (SimulationOptions::approach) does without it";
+    throw NumericalError(s.str());
+  }
+  const Point p = unpack(solution.z);
+  StraightRunning out;
+  out.state = p.x;
+  out.neutral_delta = p.delta;
+  out.propulsion = p.propulsion;
+  out.speed = p.x.segment<3>(6).norm();
+  out.drift = DriftAngle(p.x(6), p.x(7));
+  out.residual = solution.rms;
+  out.iterations = solution.iterations;
+  out.speed_imposed = free_propulsion || hold_speed || !dofs[0];
+  out.surge_balanced = !hold_speed;
+  if (hold_speed) {
+    residuals(solution.z, nullptr);
+    out.surge_acceleration = surge_residual * U * U / L;
+  }
+  return out;
+}
+
+SteadyTurn SolveSteadyTurn(const Dynamics& dynamics, double delta, const Vector12& guess, double reference_speed,
+                           const EquilibriumOptions& options) {
+  const Vessel& vessel = dynamics.vessel();
+  const auto& dofs = vessel.active_dofs;
+  if (!dofs[5]) throw InputError("steady turn: vessel '" + vessel.name + "' has yaw frozen; it cannot turn");
+  if (!(reference_speed > 0.0)) throw InputError("steady turn: expected a positive reference speed, got " + std::to_string(reference_speed));
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("equilibrium options: " + error);
+  const double L = vessel.particulars.length, U = reference_speed;
+  enum Kind { kU, kV, kW, kPhi, kTheta, kZ, kOmega };
+  std::vector<std::pair<Kind, double>> unknowns;
+  if (dofs[0]) unknowns.push_back({kU, U});
+  if (dofs[1]) unknowns.push_back({kV, U});
+  if (dofs[2]) unknowns.push_back({kW, U});
+  if (dofs[3]) unknowns.push_back({kPhi, 1.0});
+  if (dofs[4]) unknowns.push_back({kTheta, 1.0});
+  if (dofs[2]) unknowns.push_back({kZ, L});
+  unknowns.push_back({kOmega, U / L});
+  Vector12 start = guess;
+  start(0) = start(1) = start(5) = 0.0;
+  auto unpack = [&](const VectorXd& z) {
+    Vector12 x = start;
+    double omega = 0.0;
+    for (std::size_t k = 0; k < unknowns.size(); ++k) {
+      const double value = z(static_cast<Eigen::Index>(k)) * unknowns[k].second;
+      switch (unknowns[k].first) {
+        case kU: x(6) = value; break;
+        case kV: x(7) = value; break;
+        case kW: x(8) = value; break;
+        case kPhi: x(3) = value; break;
+        case kTheta: x(4) = value; break;
+        case kZ: x(2) = value; break;
+        case kOmega: omega = value; break;
+      }
+    }
+    const double phi = x(3), theta = x(4);
+    const Eigen::Vector3d body_rate(-std::sin(theta), std::sin(phi) * std::cos(theta), std::cos(phi) * std::cos(theta));
+    for (int i = 0; i < 3; ++i) x(9 + i) = dofs[3 + i] ? omega * body_rate(i) : 0.0;
+    return std::pair{x, omega};
+  };
+  std::vector<std::string> names;
+  auto residuals = [&](const VectorXd& z, std::vector<std::string>* names_out) {
+    std::vector<double> r;
+    AccelerationResiduals(dynamics, unpack(z).first, delta, U, L, &r, names_out);
+    return ToVector(r);
+  };
+  VectorXd z0(static_cast<Eigen::Index>(unknowns.size()));
+  for (std::size_t k = 0; k < unknowns.size(); ++k) {
+    double value = 0.0;
+    switch (unknowns[k].first) {
+      case kU: value = guess(6); break;
+      case kV: value = guess(7); break;
+      case kW: value = guess(8); break;
+      case kPhi: value = guess(3); break;
+      case kTheta: value = guess(4); break;
+      case kZ: value = guess(2); break;
+      case kOmega: value = HeadingRate(guess); break;
+    }
+    z0(static_cast<Eigen::Index>(k)) = value / unknowns[k].second;
+  }
+  residuals(z0, &names);
+  const LmResult solution = LevenbergMarquardt([&](const VectorXd& z) { return residuals(z, nullptr); }, z0,
+                                               options.tolerance, options.max_iterations);
+  if (!(solution.rms <= options.tolerance)) {
+    throw NumericalError("steady turn of '" + vessel.name + "' at rudder " + std::to_string(RadToDeg(delta)) +
+                         " deg: no equilibrium found near the end of the run after " + std::to_string(solution.iterations) +
+                         " iterations (scaled residuals: " + DescribeResiduals(names, solution.r) + ")");
+  }
+  const auto [x, omega] = unpack(solution.z);
+  if (std::abs(omega) * L / U < kStraightRateOfTurn) {
+    throw NumericalError("steady turn of '" + vessel.name + "' at rudder " + std::to_string(RadToDeg(delta)) +
+                         " deg: the equilibrium found near the end of the run is straight running, not a turn");
+  }
+  SteadyTurn out;
+  out.state = x;
+  out.delta = delta;
+  out.speed = x.segment<3>(6).norm();
+  const Eigen::Vector3d velocity_n = RotationEarthFromBody({x(3), x(4), 0.0}) * x.segment<3>(6);
+  out.horizontal_speed = velocity_n.head<2>().norm();
+  out.rate_of_turn = omega;
+  out.drift = DriftAngle(x(6), x(7));
+  out.diameter = 2.0 * out.horizontal_speed / std::abs(omega);
+  out.residual = solution.rms;
+  out.iterations = solution.iterations;
+  return out;
+}
+
+}  // namespace libsim
