@@ -81,6 +81,14 @@ planing_add_cli_test(cli.simulate.bad_manoeuvre_file TOOL planing-simulate OUT $
 planing_add_cli_test(cli.simulate.rudder_beyond_limit TOOL planing-simulate OUT ${sim_out}/limit CODE 2
   ARGS --vessel ${PROJECT_SOURCE_DIR}/vessels/kvlcc2_mmg.yaml --rudder-deg 45 --output ${sim_out}/limit
   STDERR_REGEX "rudder angle 45\\.0+ deg exceeds the steering gear's limit of 35\\.0+ deg")
+planing_add_cli_test(cli.simulate.zero_rudder_approach TOOL planing-simulate OUT ${sim_out}/zero CODE 0
+  ARGS --vessel ${PROJECT_SOURCE_DIR}/vessels/mariner.yaml --manoeuvre zigzag --rudder-deg 10 --approach zero-rudder
+       --output ${sim_out}/zero
+  EXPECT_FILES ${sim_out}/zero/metrics.json ${sim_out}/zero/zigzag.csv)
+planing_add_cli_test(cli.simulate.bad_approach TOOL planing-simulate OUT ${sim_out}/bad_approach CODE 2
+  ARGS --vessel ${PROJECT_SOURCE_DIR}/vessels/mariner.yaml --approach settled --output ${sim_out}/bad_approach
+  STDERR_REGEX "--approach: expected trimmed or zero-rudder, got 'settled'"
+  ABSENT_FILES ${sim_out}/bad_approach/metrics.json)
 planing_add_test(test_virtual_tank SOURCES libfit/test_virtual_tank.cpp LIBS libfit GTest::gmock)
 planing_add_test(test_fit_round_trip SOURCES libfit/test_fit_round_trip.cpp LIBS libfit LABEL validation)
 
@@ -121,6 +129,8 @@ planing_add_cli_test(cli.compare.track_with_a_gap TOOL planing-compare OUT ${com
   STDERR_REGEX "track_with_gap\\.csv:8: t_s: expected no gap longer than .* got a gap of 3\\.0+ s"
   ABSENT_FILES ${compare_out}/gap/comparison.json)
 planing_add_test(test_calibration SOURCES libsim/test_calibration.cpp LIBS libsim GTest::gmock)
+planing_add_test(test_equilibrium SOURCES libsim/test_equilibrium.cpp LIBS libsim GTest::gmock)
+planing_add_test(test_imo_criteria SOURCES libsim/test_imo_criteria.cpp LIBS libsim GTest::gmock)
 
 # Planing strip theory (DESIGN.md section 8): hull sections and files, waves, the sectional
 # model, calm-water attitude and calibration, added-mass estimates.

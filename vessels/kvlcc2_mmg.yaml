@@ -8,6 +8,18 @@
 # centre line, as in the MMG equations. The MMG model is horizontal-plane only: heave, roll
 # and pitch are frozen. The propeller rate is set for the approach speed (the free-running
 # tests ran at the model self-propulsion point).
+#
+# Which particulars: the MODEL-SCALE column ("model_L7_YY2015") of particulars.csv, the model
+# the MMG coefficients were measured on: d = 0.46 m, x_G = 0.25 m, B = 1.27 m, volume
+# 3.27 m^3, D_P = 0.216 m, A_R = 0.0539 m^2, H_R = 0.345 m. The full-scale column (320 m
+# ship: d = 20.8 m, x_G = 11.2 m, ...) Froude-scaled to this 7 m model gives d = 0.455 m
+# (1.1 % less), x_G = 0.245 m (2 % less), D_P = 0.2157 m, A_R = 0.05383 m^2, H_R = 0.3456 m;
+# both readings are legitimate, and vessels/kvlcc2_mmg_fullscale_particulars.yaml holds the
+# second. With the MMG L*d basis the smaller draught scales every hull force down by 1.1 %.
+# Against this file, that one changes the 35 deg turns at 15.5 kn by -0.5 % in transfer,
+# -0.3 % in tactical diameter, -0.4 % in steady diameter and -0.02 % in advance, and the
+# first-to-starboard zig-zags' overshoots by +0.07 and +0.36 deg (10/10) and +0.10 and +0.19
+# deg (20/20) (tests/validation/test_kvlcc2_marin.cpp prints the table).
 name: KVLCC2 model L7 (MMG standard method)
 source: "Yasukawa and Yoshimura 2015, J. Mar. Sci. Technol. 20:37-52, Tables 1-3"
 particulars:

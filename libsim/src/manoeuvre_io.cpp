@@ -12,7 +12,7 @@ ManoeuvreFile ParseManoeuvreYaml(const std::string& text, const std::string& pat
   const YAML::Node document = yaml::LoadSingleDocument(text, path, "a YAML mapping describing a manoeuvre");
   const Mapping root(reader, Field{"", YAML::Node(), document},
                      {"manoeuvre", "speed_kn", "speed_mps", "rudder_deg", "heading_deg", "side", "method",
-                      "full_scale_length_m", "full_scale_rho_kgpm3", "disturbance", "sweep"});
+                      "full_scale_length_m", "full_scale_rho_kgpm3", "disturbance", "sweep", "approach"});
   ManoeuvreFile m;
   static const std::vector<std::string> kManoeuvres = {"turning", "zigzag", "spiral", "reverse-spiral",
                                                        "pullout", "disturbance", "stability", "imo"};
@@ -35,6 +35,8 @@ ManoeuvreFile ParseManoeuvreYaml(const std::string& text, const std::string& pat
   if (const Field* f = root.Find("side")) m.side = kSides[reader.Choice(*f, kSides)];
   static const std::vector<std::string> kMethods = {"adaptive", "rk4"};
   if (const Field* f = root.Find("method")) m.method = kMethods[reader.Choice(*f, kMethods)];
+  static const std::vector<std::string> kApproaches = {"trimmed", "zero-rudder"};
+  if (const Field* f = root.Find("approach")) m.approach = kApproaches[reader.Choice(*f, kApproaches)];
   if (const Field* f = root.Find("full_scale_length_m")) m.full_scale_length = reader.Positive(*f);
   if (const Field* f = root.Find("full_scale_rho_kgpm3")) m.full_scale_rho = reader.Positive(*f);
   if (const Field* f = root.Find("disturbance")) {

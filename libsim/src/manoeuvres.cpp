@@ -1,8 +1,10 @@
 #include "libsim/manoeuvres.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -25,23 +27,37 @@ std::string DescribeState(double t, const Vector12& x) {
   return s.str();
 }
 
-bool HullHasRudderTerms(const Vessel& vessel) {
-  for (const auto& t : vessel.hull.terms()) {
-    for (const auto& f : t.monomial) {
-      if (f.variable == MotionVariable::kDelta) return true;
-    }
-  }
-  return false;
-}
+// A rudder angle may exceed the gear's limit by rounding only.
+constexpr double kGearLimitRounding = 1e-12;
+// The end of a turning-circle run confirms the steady-turn equilibrium when its speed and
+// rate of turn are within this fraction of it: a slow ship at the end of 540 deg is still
+// about 0.3 % away (KVLCC2: the speed decays over some 1000 deg of heading), while a run that
+// has not settled at all, or approaches another equilibrium, is much farther.
+constexpr double kSteadyTurnCheck = 0.01;
 
+// A rudder angle (relative to the neutral one, or absolute when neutral is 0) within reach.
 void CheckRudder(const Vessel& vessel, double rudder, const char* what) {
-  if (vessel.rudders.empty() && vessel.waterjets.empty() && !HullHasRudderTerms(vessel)) {
+  if (!CanSteer(vessel)) {
     throw InputError(std::string(what) + ": vessel '" + vessel.name + "' has no rudder or waterjet to steer with");
   }
-  if (std::abs(rudder) > vessel.steering.max_angle * (1.0 + 1e-12)) {
+  if (std::abs(rudder) > vessel.steering.max_angle * (1.0 + kGearLimitRounding)) {
     throw InputError(std::string(what) + ": rudder angle " + std::to_string(RadToDeg(rudder)) +
                      " deg exceeds the steering gear's limit of " +
                      std::to_string(RadToDeg(vessel.steering.max_angle)) + " deg");
+  }
+}
+
+// The command neutral + rudder within the gear's limit.
+void CheckCommand(const Vessel& vessel, double neutral, double rudder, const char* what) {
+  const double command = neutral + rudder;
+  if (std::abs(command) > vessel.steering.max_angle * (1.0 + kGearLimitRounding)) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%s: rudder angle %+.3f deg from the neutral angle %+.3f deg is %+.3f deg, beyond the steering gear's "
+                  "limit of %.3f deg (the largest command to this side is %.3f deg)",
+                  what, RadToDeg(rudder), RadToDeg(neutral), RadToDeg(command), RadToDeg(vessel.steering.max_angle),
+                  RadToDeg(vessel.steering.max_angle - (rudder > 0 ? neutral : -neutral)));
+    throw InputError(text);
   }
 }
 
@@ -59,29 +75,45 @@ class Runner {
     std::string error;
     if (!options.IsValid(&error)) throw InputError("simulation options: " + error);
     CheckSpeed(speed, "simulation");
-    dynamics_.SetPropulsion(dynamics_.PropulsionForApproachSpeed(speed));
     const double time_scale = vessel.particulars.length / speed;
     output_interval_ = options.output_interval > 0.0 ? options.output_interval : time_scale / 20.0;
     rk4_step_ = options.rk4_step > 0.0 ? options.rk4_step : time_scale / 100.0;
     max_time_ = options.max_time > 0.0 ? options.max_time : 400.0 * time_scale;
-    x_ = dynamics_.StraightRunningState(speed);
-    // Settle sinkage and trim on a straight run, then start the record at the origin. When
-    // the craft heaves or pitches, the thrust is set again at the settled attitude and the
-    // run settles once more, so that it approaches at the requested speed.
     recording_ = false;
-    const double settle = options.settle_time > 0.0 ? options.settle_time : 20.0 * time_scale;
-    Run(settle, {});
-    if (vessel.active_dofs[2] || vessel.active_dofs[4]) {
-      dynamics_.SetPropulsion(dynamics_.PropulsionForApproachSpeed(speed, x_));
-      Run(2.0 * settle, {});
+    if (options.approach == SimulationOptions::Approach::kTrimmed) {
+      TrimmedApproach();
+    } else {
+      ZeroRudderApproach();
     }
+    // The record starts at the origin on heading zero, with a straight approach before the
+    // execute.
     x_(0) = x_(1) = x_(5) = 0.0;
     t_ = 0.0;
+    t_start_ = 0.0;
     recording_ = true;
     Record(t_, x_);
     Run(options.approach_record_time > 0.0 ? options.approach_record_time : 2.0 * time_scale, {});
     record_.execute_time = t_;
+    ApproachState& a = record_.approach;
+    a.method = options.approach;
+    a.speed = x_.segment<3>(6).norm();
+    a.neutral_delta = neutral_;
+    a.drift = DriftAngle(x_(6), x_(7));
+    a.heel = x_(3);
+    a.trim = x_(4);
+    a.sinkage = x_(2);
+    a.heading_rate = HeadingRate(x_);
+    a.propulsion = dynamics_.propulsion();
+    a.speed_imposed = speed_imposed_;
+    a.surge_balanced = options.approach != SimulationOptions::Approach::kTrimmed || trim_.surge_balanced;
   }
+
+  double neutral() const { return neutral_; }
+  /// The straight running equilibrium the approach started from (kTrimmed).
+  const StraightRunning& trim() const { return trim_; }
+
+  /// Heading extrema (zero crossings of the heading rate) become located events while on.
+  void set_locate_heading_extrema(bool on) { locate_extrema_ = on; }
 
   double DeltaAt(double t) const {
     const double rate = vessel_.steering.max_rate;
@@ -97,17 +129,27 @@ class Runner {
     command_ = command;
   }
 
-  /// Integrates to t_end or until an event fires; returns the event index or -1.
+  /// Integrates to t_end or until an event fires; returns the event index or -1. A heading
+  /// extremum (when located) is recorded and the run goes on.
   int Run(double t_end, const std::vector<EventFunction>& events) {
+    std::vector<EventFunction> all = events;
+    const int extremum_event = locate_extrema_ ? static_cast<int>(all.size()) : -1;
+    if (locate_extrema_) {
+      all.push_back({[](double, const Eigen::VectorXd& x) { return HeadingRate(Vector12(x)); }, 0});
+    }
     while (t_ < t_end) {
       const double rate = vessel_.steering.max_rate;
       const double delta_now = DeltaAt(t_);
       double t_reach = kInfinity;
       if (delta_now != command_ && rate > 0.0) t_reach = t_start_ + std::abs(command_ - delta_start_) / rate;
       const double segment_end = std::min(t_end, t_reach);
-      const IntegrationResult result = Segment(segment_end, events);
+      const IntegrationResult result = Segment(segment_end, all);
       x_ = result.x;
       t_ = result.t;
+      if (result.event >= 0 && result.event == extremum_event) {
+        if (recording_) record_.heading_extremum_times.push_back(t_);
+        continue;
+      }
       if (result.event >= 0) return result.event;
       t_ = segment_end;
       if (segment_end == t_reach) {
@@ -175,6 +217,45 @@ class Runner {
     record_.forces.push_back(dynamics_.Forces(s, delta));
   }
 
+  // Straight steady running solved as an equilibrium; from the design attitude first, and if
+  // that fails (a planing hull whose running trim and sinkage are far from those at rest)
+  // from the state a zero-rudder settling run reaches.
+  void TrimmedApproach() {
+    StraightRunning trim;
+    try {
+      trim = SolveStraightRunning(vessel_, speed_);
+    } catch (const NumericalError& first) {
+      ZeroRudderApproach();
+      try {
+        trim = SolveStraightRunning(vessel_, speed_, &x_);
+      } catch (const NumericalError& second) {
+        throw NumericalError(std::string(first.what()) + "; again after a settling run: " + second.what());
+      }
+    }
+    dynamics_.SetPropulsion(trim.propulsion);
+    trim_ = trim;
+    x_ = trim.state;
+    neutral_ = trim.neutral_delta;
+    command_ = delta_start_ = neutral_;
+    speed_imposed_ = trim.speed_imposed;
+  }
+
+  // Settle sinkage and trim on a straight run with the rudder at zero. When the craft heaves
+  // or pitches, the thrust is set again at the settled attitude and the run settles once
+  // more, so that it approaches at the requested speed.
+  void ZeroRudderApproach() {
+    dynamics_.SetPropulsion(dynamics_.PropulsionForApproachSpeed(speed_));
+    x_ = dynamics_.StraightRunningState(speed_);
+    t_ = 0.0;
+    neutral_ = command_ = delta_start_ = t_start_ = 0.0;
+    const double settle = options_.settle_time > 0.0 ? options_.settle_time : 20.0 * time_scale();
+    Run(settle, {});
+    if (vessel_.active_dofs[2] || vessel_.active_dofs[4]) {
+      dynamics_.SetPropulsion(dynamics_.PropulsionForApproachSpeed(speed_, x_));
+      Run(2.0 * settle, {});
+    }
+  }
+
   void CheckDivergence(double t, const Vector12& x) const {
     const char* hint = nullptr;
     if (!x.allFinite()) {
@@ -197,6 +278,10 @@ class Runner {
   Vector12 x_;
   double t_ = 0.0;
   double delta_start_ = 0.0, t_start_ = 0.0, command_ = 0.0;
+  double neutral_ = 0.0;
+  StraightRunning trim_;
+  bool speed_imposed_ = true;
+  bool locate_extrema_ = false;
   bool recording_ = true;
   SimulationRecord record_;
 };
@@ -220,24 +305,65 @@ bool SimulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
-Track SimulationRecord::ToTrack() const {
+Track SimulationRecord::ToTrack(const std::array<bool, 6>& active_dofs) const {
   Track tr;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Vector12& s = state[i];
     tr.t.push_back(t[i]);
     tr.x.push_back(s(0));
     tr.y.push_back(s(1));
-    tr.z.push_back(s(2));
-    tr.phi.push_back(s(3));
-    tr.theta.push_back(s(4));
+    if (active_dofs[2]) tr.z.push_back(s(2));
+    if (active_dofs[3]) tr.phi.push_back(s(3));
+    if (active_dofs[4]) tr.theta.push_back(s(4));
     tr.psi.push_back(s(5));
     tr.u.push_back(s(6));
     tr.v.push_back(s(7));
+    if (active_dofs[2] || active_dofs[4]) tr.w.push_back(s(8));
     tr.r.push_back(s(11));
     tr.delta.push_back(delta[i]);
   }
+  tr.heading_extremum_t = heading_extremum_times;
   return tr;
 }
+
+namespace {
+
+// The steady turn of a finished turning-circle run, as the equilibrium at the held rudder,
+// checked against the run's last sample; the track's values stay if no equilibrium is found.
+void SolveSteadyPart(const Runner& runner, const Vessel& vessel, double delta, double speed, TurningCircleResult* result) {
+  TurningCircleMetrics& m = result->metrics;
+  const Vector12& end = runner.state();
+  SteadyTurn turn;
+  try {
+    turn = SolveSteadyTurn(runner.dynamics(), delta, end, speed);
+  } catch (const NumericalError& e) {
+    m.steady_note = std::string("the equilibrium was not found (") + e.what() + "); " +
+                    (m.steady_method == SteadyTurnMethod::kNone ? "no steady values" : "values from the track");
+    return;
+  }
+  result->steady_turn = turn;
+  m.steady_method = SteadyTurnMethod::kEquilibrium;
+  m.steady_turning_diameter_m = turn.diameter;
+  m.steady_speed_mps = turn.speed;
+  if (m.approach_speed_mps > 0.0) m.speed_loss_fraction = 1.0 - turn.speed / m.approach_speed_mps;
+  m.steady_rate_of_turn_degps = RadToDeg(turn.rate_of_turn);
+  m.steady_drift_deg = RadToDeg(turn.drift);
+  if (vessel.active_dofs[3]) m.steady_heel_deg = RadToDeg(turn.state(3));
+  if (vessel.active_dofs[4]) m.steady_trim_deg = RadToDeg(turn.state(4));
+  if (vessel.active_dofs[2]) m.steady_sinkage_m = turn.state(2);
+  const double speed_difference = std::abs(end.segment<3>(6).norm() / turn.speed - 1.0);
+  const double rate_difference = std::abs(HeadingRate(end) / turn.rate_of_turn - 1.0);
+  m.steady_deviation = std::max(speed_difference, rate_difference);
+  m.steady_state_reached = *m.steady_deviation <= kSteadyTurnCheck;
+  char note[256];
+  std::snprintf(note, sizeof note,
+                "at the end of the run (%.0f deg of heading change) speed and rate of turn are %.3f %% and %.3f %% from the "
+                "equilibrium%s", RadToDeg(std::abs(end(5))), 100.0 * speed_difference, 100.0 * rate_difference,
+                m.steady_state_reached ? "" : ": the run has not reached its steady turn (more than 1 %)");
+  m.steady_note = note;
+}
+
+}  // namespace
 
 TurningCircleResult SimulateTurningCircle(const Vessel& vessel, const TurningCircleSpec& spec,
                                           const SimulationOptions& options) {
@@ -249,9 +375,11 @@ TurningCircleResult SimulateTurningCircle(const Vessel& vessel, const TurningCir
     throw InputError("turning circle: heading change must be at least 180 deg, got " + std::to_string(RadToDeg(target)) + " deg");
   }
   Runner runner(vessel, spec.approach_speed, options);
+  CheckCommand(vessel, runner.neutral(), spec.rudder, "turning circle");
   const double psi0 = runner.state()(5);
   const double side = spec.rudder > 0.0 ? 1.0 : -1.0;
-  runner.SetCommand(spec.rudder);
+  const double command = runner.neutral() + spec.rudder;
+  runner.SetCommand(command);
   EventFunction done{[=](double, const Eigen::VectorXd& x) { return side * (x(5) - psi0) - target; }, +1};
   const int event = runner.Run(runner.record().execute_time + runner.max_time(), {done});
   if (event < 0) {
@@ -260,7 +388,8 @@ TurningCircleResult SimulateTurningCircle(const Vessel& vessel, const TurningCir
   }
   TurningCircleResult result;
   result.record = std::move(runner.record());
-  result.metrics = AnalyseTurningCircle(result.record.ToTrack(), result.record.execute_time);
+  result.metrics = AnalyseTurningCircle(result.record.ToTrack(vessel.active_dofs), result.record.execute_time);
+  SolveSteadyPart(runner, vessel, command, spec.approach_speed, &result);
   return result;
 }
 
@@ -274,9 +403,13 @@ ZigZagResult SimulateZigZag(const Vessel& vessel, const ZigZagSpec& spec, const 
   if (spec.first_side != 1 && spec.first_side != -1) throw InputError("zig-zag: first side must be +1 or -1, got " + std::to_string(spec.first_side));
   if (spec.switches < 3) throw InputError("zig-zag: at least 3 switches are needed, got " + std::to_string(spec.switches));
   Runner runner(vessel, spec.approach_speed, options);
+  const double neutral = runner.neutral();
+  CheckCommand(vessel, neutral, spec.rudder, "zig-zag");
+  CheckCommand(vessel, neutral, -spec.rudder, "zig-zag");
   const double psi0 = runner.state()(5);
   int side = spec.first_side;
-  runner.SetCommand(side * spec.rudder);
+  runner.SetCommand(neutral + side * spec.rudder);
+  runner.set_locate_heading_extrema(true);
   const double deadline = runner.record().execute_time + runner.max_time();
   for (int k = 0; k < spec.switches; ++k) {
     const double s = side;
@@ -286,11 +419,11 @@ ZigZagResult SimulateZigZag(const Vessel& vessel, const ZigZagSpec& spec, const 
                            ") within " + std::to_string(runner.max_time()) + " s");
     }
     side = -side;
-    runner.SetCommand(side * spec.rudder);
+    runner.SetCommand(neutral + side * spec.rudder);
   }
   ZigZagResult result;
   result.record = std::move(runner.record());
-  result.metrics = AnalyseZigZag(result.record.ToTrack(), result.record.execute_time, spec.heading);
+  result.metrics = AnalyseZigZag(result.record.ToTrack(vessel.active_dofs), result.record.execute_time, spec.heading);
   return result;
 }
 
@@ -440,9 +573,10 @@ PullOutResult SimulatePullOut(const Vessel& vessel, const PullOutSpec& spec, con
   if (spec.rudder == 0.0) throw InputError("pull-out: rudder angle must not be zero");
   const double target = spec.heading_change > 0.0 ? spec.heading_change : DegToRad(360.0);
   Runner runner(vessel, spec.approach_speed, options);
+  CheckCommand(vessel, runner.neutral(), spec.rudder, "pull-out");
   const double psi0 = runner.state()(5);
   const double side = spec.rudder > 0.0 ? 1.0 : -1.0;
-  runner.SetCommand(spec.rudder);
+  runner.SetCommand(runner.neutral() + spec.rudder);
   EventFunction turned{[=](double, const Eigen::VectorXd& x) { return side * (x(5) - psi0) - target; }, +1};
   if (runner.Run(runner.record().execute_time + runner.max_time(), {turned}) < 0) {
     throw NumericalError("pull-out: the heading did not change by " + std::to_string(RadToDeg(target)) + " deg within the time limit");
@@ -450,7 +584,7 @@ PullOutResult SimulatePullOut(const Vessel& vessel, const PullOutSpec& spec, con
   PullOutResult result;
   result.metrics.steady_rate_degps = RadToDeg(runner.state()(11));
   result.metrics.rudder_return_time_s = runner.time();
-  runner.SetCommand(0.0);
+  runner.SetCommand(runner.neutral());
   const double end = runner.time() + spec.duration_lengths * runner.time_scale();
   runner.Run(end, {});
   result.record = std::move(runner.record());
@@ -501,7 +635,11 @@ StraightLineStability AnalyseStraightLineStability(const Vessel& vessel, double 
   SimulationOptions options;
   Runner runner(vessel, speed, options);
   const Dynamics& dynamics = runner.dynamics();
-  const Vector12 x0 = runner.state();
+  StraightLineStability out;
+  out.about = runner.trim();
+  const Vector12 x0 = out.about.state;
+  const double delta0 = out.about.neutral_delta;
+  const double U = out.about.speed;
   // States that matter for stability: z, phi, theta and the six velocities (x, y, psi are
   // neutral). Frozen degrees of freedom are left out.
   std::vector<int> index;
@@ -514,10 +652,9 @@ StraightLineStability AnalyseStraightLineStability(const Vessel& vessel, double 
     Vector12 up = x0, down = x0;
     up(index[j]) += h;
     down(index[j]) -= h;
-    const Vector12 d = (dynamics.Derivative(up, 0.0) - dynamics.Derivative(down, 0.0)) / (2.0 * h);
+    const Vector12 d = (dynamics.Derivative(up, delta0) - dynamics.Derivative(down, delta0)) / (2.0 * h);
     for (Eigen::Index i = 0; i < n; ++i) J(i, j) = d(index[i]);
   }
-  StraightLineStability out;
   const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(J).eigenvalues();
   out.largest_real_part = -kInfinity;
   for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
@@ -525,13 +662,28 @@ StraightLineStability AnalyseStraightLineStability(const Vessel& vessel, double 
     out.eigenvalue_imag.push_back(eigenvalues(i).imag());
     out.largest_real_part = std::max(out.largest_real_part, eigenvalues(i).real());
   }
+  // First-order Nomoto model of r(delta) from the same linearisation (see the header).
+  const auto r_row = std::find(index.begin(), index.end(), 11);
+  if (r_row != index.end() && CanSteer(vessel)) {
+    const double h = 1e-6;
+    const Vector12 d = (dynamics.Derivative(x0, delta0 + h) - dynamics.Derivative(x0, delta0 - h)) / (2.0 * h);
+    Eigen::VectorXd b(n);
+    for (Eigen::Index i = 0; i < n; ++i) b(i) = d(index[i]);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
+    if (lu.isInvertible()) {
+      const Eigen::VectorXd y1 = lu.solve(b), y2 = lu.solve(y1);
+      const auto k = static_cast<Eigen::Index>(r_row - index.begin());
+      out.nomoto_gain = -y1(k);
+      if (y1(k) != 0.0) out.nomoto_time_constant = -y2(k) / y1(k);
+    }
+  }
   // Sway-yaw criterion from the force Jacobian including the centripetal term -m u r.
   auto side_forces = [&](const Vector12& x) {
-    Vector6 f = dynamics.Forces(x, 0.0).Total();
+    Vector6 f = dynamics.Forces(x, delta0).Total();
     if (!vessel.rigid_body_coriolis_in_hull) f -= RigidBodyCoriolisForce(vessel.mass, x.tail<6>());
     return Eigen::Vector2d(f(1), f(5));
   };
-  const double hv = 1e-6 * speed, hr = 1e-6 * speed / vessel.particulars.length;
+  const double hv = 1e-6 * U, hr = 1e-6 * U / vessel.particulars.length;
   Vector12 vp = x0, vm = x0, rp = x0, rm = x0;
   vp(7) += hv;
   vm(7) -= hv;
@@ -540,8 +692,28 @@ StraightLineStability AnalyseStraightLineStability(const Vessel& vessel, double 
   const Eigen::Vector2d dv = (side_forces(vp) - side_forces(vm)) / (2 * hv);
   const Eigen::Vector2d dr = (side_forces(rp) - side_forces(rm)) / (2 * hr);
   out.criterion = dv(0) * dr(1) - dv(1) * dr(0);
+  const double rho = vessel.particulars.rho, L = vessel.particulars.length;
+  out.criterion_prime = out.criterion / (0.25 * rho * rho * std::pow(L, 6) * U * U);
   out.stable = out.largest_real_part < 0.0;
   return out;
+}
+
+ApproachState SolveApproach(const Vessel& vessel, double speed, const SimulationOptions& options) {
+  CheckSpeed(speed, "approach");
+  SimulationOptions quick = options;
+  quick.approach_record_time = 1e-9 * vessel.particulars.length / speed;  // the state at the execute is the approach
+  Runner runner(vessel, speed, quick);
+  return runner.record().approach;
+}
+
+std::string NotModelledReason(const Vessel& vessel, const std::string& name) {
+  auto frozen = [&](int dof, const char* what) {
+    return vessel.active_dofs[dof] ? std::string() : std::string(what) + " is frozen in this vessel model";
+  };
+  if (name.find("heel") != std::string::npos) return frozen(3, "roll");
+  if (name.find("trim") != std::string::npos) return frozen(4, "pitch");
+  if (name.find("sinkage") != std::string::npos) return frozen(2, "heave");
+  return {};
 }
 
 }  // namespace libsim

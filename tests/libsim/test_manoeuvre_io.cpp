@@ -14,7 +14,7 @@ TEST(ManoeuvreFile, ReadsEveryKey) {
       "manoeuvre: zigzag\nspeed_kn: 20\nrudder_deg: 19\nheading_deg: 5\nside: port\nmethod: rk4\n"
       "full_scale_length_m: 15.1\nfull_scale_rho_kgpm3: 1025\n"
       "disturbance: {v_mps: 0.1, r_degps: 2, phi_deg: 3, theta_deg: -1}\n"
-      "sweep: {parameter: damping.kappa_roll, values: [0.2, 0.4]}\n",
+      "sweep: {parameter: damping.kappa_roll, values: [0.2, 0.4]}\napproach: zero-rudder\n",
       "m.yaml");
   EXPECT_EQ(*m.manoeuvre, "zigzag");
   EXPECT_NEAR(*m.speed, KnotsToMetresPerSecond(20.0), 1e-12);
@@ -22,6 +22,7 @@ TEST(ManoeuvreFile, ReadsEveryKey) {
   EXPECT_EQ(*m.heading_deg, 5.0);
   EXPECT_EQ(*m.side, "port");
   EXPECT_EQ(*m.method, "rk4");
+  EXPECT_EQ(*m.approach, "zero-rudder");
   EXPECT_EQ(*m.full_scale_length, 15.1);
   EXPECT_EQ(*m.disturb_r_degps, 2.0);
   EXPECT_EQ(*m.sweep_parameter, "damping.kappa_roll");
@@ -43,6 +44,7 @@ TEST(ManoeuvreFile, BadInputIsLocated) {
       {"ruder_deg: 10\n", "m\\.yaml:1: col 1: ruder_deg: expected one of the keys .*unknown key 'ruder_deg' \\(did you mean 'rudder_deg'\\?\\)"},
       {"sweep: {parameter: hull.Nr}\n", "m\\.yaml:1: col 8: sweep.values: expected a sequence of values, got no such key"},
       {"disturbance: {r_degps: 1, q_degps: 2}\n", "m\\.yaml:1: col 27: disturbance.q_degps: expected one of the keys"},
+      {"approach: settled\n", "m\\.yaml:1: col 11: approach: expected one of trimmed, zero-rudder, got 'settled'"},
       {"side: [port]\n", "m\\.yaml:1: col 7: side: expected one of starboard, port, got a sequence of 1 item"},
       {"manoeuvre: [\n", "m\\.yaml:.*expected valid YAML, got a syntax error"},
       // yaml-cpp 0.7 loops forever on a token that cannot start a value (issue 1040): the

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "libsim/conventions.hpp"
@@ -50,10 +51,10 @@ TEST(Manoeuvres, AdaptiveAndFixedStepIntegratorsAgreeOnATurningCircle) {
 }
 
 TEST(Manoeuvres, RecordIsOnOneUniformGridAcrossRudderSegments) {
-  // The rudder's arrival at its command and every heading switch restart the integrator;
-  // the record must still hold the whole grid k * dt without gaps or shifts, plus one exact
-  // sample at each segment boundary: the execute, each switch and each arrival of the
-  // rudder at its command, and the final event.
+  // The rudder's arrival at its command, every heading switch and every heading extremum
+  // restart the integrator; the record must still hold the whole grid k * dt without gaps or
+  // shifts, plus one exact sample at each segment boundary: the execute, each switch, each
+  // arrival of the rudder at its command, each located extremum and the final event.
   const Vessel v = Kvlcc2();
   SimulationOptions options;
   options.output_interval = 0.25;
@@ -73,7 +74,77 @@ TEST(Manoeuvres, RecordIsOnOneUniformGridAcrossRudderSegments) {
     }
     previous = index;
   }
-  EXPECT_LE(off_grid, 1 + 2 * 5 + 1);
+  EXPECT_GE(r.record.heading_extremum_times.size(), 4u);
+  EXPECT_LE(off_grid, 1 + 2 * 5 + 1 + static_cast<int>(r.record.heading_extremum_times.size()));
+  for (double te : r.record.heading_extremum_times) {
+    EXPECT_TRUE(std::binary_search(r.record.t.begin(), r.record.t.end(), te)) << "extremum at " << te << " s is not a sample";
+  }
+}
+
+// The integrator runs at rtol 1e-7: against a run at 1e-9 the overshoots of this zig-zag move
+// by up to 1e-5 deg and the check-yaw times by up to 1e-5 s (model scale), and the sampling
+// changes the step sequence (steps are capped at five output intervals) by about as much.
+// Ten times that is "no change beyond the integrator tolerance"; reading the extremum from
+// the samples instead moves it by 1e-4 to 1e-3 deg and s as the interval changes.
+constexpr double kIntervalOvershootToleranceDeg = 1e-4;
+constexpr double kIntervalCheckYawTolerance = 1e-4;  // [s]
+
+TEST(Manoeuvres, CheckYawTimesAndOvershootsDoNotDependOnTheOutputInterval) {
+  const Vessel v = Kvlcc2();
+  const double U = v.particulars.service_speed, dt = v.particulars.length / U / 20.0;
+  std::vector<ZigZagMetrics> runs;
+  for (double factor : {1.0, 0.5, 2.0}) {
+    SimulationOptions options;
+    options.output_interval = factor * dt;
+    runs.push_back(SimulateZigZag(v, {U, DegToRad(10.0), DegToRad(10.0), 1, 5}, options).metrics);
+    EXPECT_NE(runs.back().extremum_method.find("located"), std::string::npos);
+  }
+  ASSERT_GE(runs[0].overshoot_deg.size(), 4u);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    ASSERT_EQ(runs[i].overshoot_deg.size(), runs[0].overshoot_deg.size());
+    for (std::size_t k = 0; k < runs[0].overshoot_deg.size(); ++k) {
+      EXPECT_NEAR(runs[i].overshoot_deg[k], runs[0].overshoot_deg[k], kIntervalOvershootToleranceDeg) << i << ", " << k;
+      EXPECT_NEAR(runs[i].time_to_check_yaw_s[k], runs[0].time_to_check_yaw_s[k], kIntervalCheckYawTolerance) << i << ", " << k;
+    }
+  }
+}
+
+// KVLCC2 35 deg turn: the steady turn solved as an equilibrium against the end of a run of
+// 1440 deg of heading change (the bound, 0.05 %), where the slow decay of the speed
+// has died out; and the earlier reading, a mean over 360 to 540 deg, sits well above it.
+constexpr double kSteadyAgreement = 5e-4;
+
+TEST(Manoeuvres, Kvlcc2SteadyTurnEquilibriumIsTheEndOfA1440DegRun) {
+  const Vessel v = Kvlcc2();
+  const double U = v.particulars.service_speed;
+  const auto long_run = SimulateTurningCircle(v, {U, DegToRad(35.0), DegToRad(1440.0)});
+  ASSERT_TRUE(long_run.steady_turn.has_value());
+  const SteadyTurn& eq = *long_run.steady_turn;
+  const Vector12& end = long_run.record.state.back();
+  EXPECT_NEAR(end.segment<3>(6).norm() / eq.speed, 1.0, kSteadyAgreement);
+  EXPECT_NEAR(HeadingRate(end) / eq.rate_of_turn, 1.0, kSteadyAgreement);
+  EXPECT_NEAR(DriftAngle(end(6), end(7)) / eq.drift, 1.0, kSteadyAgreement);
+  EXPECT_NEAR(2.0 * end.segment<2>(6).norm() / HeadingRate(end) / eq.diameter, 1.0, kSteadyAgreement);
+  EXPECT_EQ(long_run.metrics.steady_method, SteadyTurnMethod::kEquilibrium);
+  EXPECT_TRUE(long_run.metrics.steady_state_reached);
+  EXPECT_LT(*long_run.metrics.steady_deviation, kSteadyAgreement);
+
+  // The default 540 deg run gives the same equilibrium, and its mean speed over 360 to
+  // 540 deg is higher: the ship is still slowing down there.
+  const auto run = SimulateTurningCircle(v, {U, DegToRad(35.0), 0.0});
+  ASSERT_TRUE(run.steady_turn.has_value());
+  EXPECT_NEAR(run.steady_turn->speed / eq.speed, 1.0, 1e-9);
+  EXPECT_NEAR(*run.metrics.steady_speed_mps, eq.speed, 1e-9 * eq.speed);
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < run.record.t.size(); ++i) {
+    if (std::abs(run.record.state[i](5)) >= DegToRad(360.0)) {
+      sum += run.record.state[i].segment<3>(6).norm();
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 10);
+  EXPECT_GT(sum / n / eq.speed - 1.0, 1e-3);
 }
 
 TEST(Manoeuvres, UnstableKvlcc2PullOutResidualEqualsTheReverseSpiralLoop) {

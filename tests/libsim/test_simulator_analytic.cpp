@@ -490,3 +490,43 @@ TEST(TurningCircleSymmetry, PortTurnMirrorsStarboardTurn) {
 
 }  // namespace
 }  // namespace libsim
+
+namespace libsim {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// 5. Mirror symmetry of the trimmed approach and the zig-zag.
+//
+// The symmetric craft trims to straight running with the rudder at zero, upright and without
+// drift, and its 10/10 zig-zags to port and starboard are mirror images: the same initial
+// turning distance (IMO's initial turning ability), overshoots and check-yaw times, to the
+// tolerance of the turning-circle mirror test above.
+
+TEST(ZigZagSymmetry, SymmetricCraftTrimsToZeroAndZigZagsAlikeToBothSides) {
+  const Vessel vessel = SymmetricVessel();
+  const double L = vessel.particulars.length, U = 3.0;
+  ZigZagSpec spec{U, DegToRad(10.0), DegToRad(10.0), 1, 5};
+  const ZigZagResult starboard = SimulateZigZag(vessel, spec);
+  spec.first_side = -1;
+  const ZigZagResult port = SimulateZigZag(vessel, spec);
+  EXPECT_NEAR(starboard.record.approach.neutral_delta, 0.0, 1e-12);
+  EXPECT_NEAR(starboard.record.approach.drift, 0.0, 1e-12);
+  EXPECT_NEAR(starboard.record.approach.heel, 0.0, 1e-12);
+  EXPECT_NEAR(starboard.record.approach.heading_rate, 0.0, 1e-12);
+  const ZigZagMetrics& s = starboard.metrics;
+  const ZigZagMetrics& p = port.metrics;
+  EXPECT_EQ(s.first_side, 1);
+  EXPECT_EQ(p.first_side, -1);
+  EXPECT_GT(s.initial_turning_distance_m, 0.1 * L);
+  EXPECT_NEAR(s.initial_turning_distance_m, p.initial_turning_distance_m, kMirrorToleranceFraction * L);
+  const double time_tolerance = kMirrorToleranceFraction * L / U;
+  EXPECT_NEAR(s.initial_turning_time_to_switching_heading_s, p.initial_turning_time_to_switching_heading_s, time_tolerance);
+  ASSERT_EQ(s.overshoot_deg.size(), p.overshoot_deg.size());
+  for (std::size_t k = 0; k < s.overshoot_deg.size(); ++k) {
+    EXPECT_NEAR(s.overshoot_deg[k], p.overshoot_deg[k], RadToDeg(kMirrorToleranceFraction)) << k;
+    EXPECT_NEAR(s.time_to_check_yaw_s[k], p.time_to_check_yaw_s[k], time_tolerance) << k;
+  }
+}
+
+}  // namespace
+}  // namespace libsim

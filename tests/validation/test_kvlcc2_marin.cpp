@@ -4,12 +4,17 @@
 // assertions are the expectation for the published coefficient set (advance and
 // tactical diameter within about 0.3 L) and that every metric is finite and of the right
 // sign. Overshoots are reported, not asserted: the MMG set and the MARIN model differ
-// (propeller, rudder and rpm), not only the code.
+// (propeller, rudder and rpm), not only the code. The second vessel file, with the
+// full-scale particulars scaled to the model, is checked against particulars.csv and its
+// effect on the metrics printed.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -99,11 +104,97 @@ TEST_F(Kvlcc2Marin, ZigZags) {
                   sim.overshoot_deg[k], m.overshoot_deg[k], sim.overshoot_deg[k] - m.overshoot_deg[k]);
       EXPECT_GT(sim.overshoot_deg[k], 0.0);
     }
-    std::printf("%-8s %-6s initial turning time [s fs] %9.1f %9.1f %+9.1f\n", test.c_str(), s,
-                scaling.TimeToFull(sim.initial_turning_time_s), m.initial_turning_time_s,
-                scaling.TimeToFull(sim.initial_turning_time_s) - m.initial_turning_time_s);
+    for (std::size_t k = 0; k < 2 && k < sim.time_to_check_yaw_s.size() && k < m.time_to_check_yaw_s.size(); ++k) {
+      std::printf("%-8s %-6s time to check yaw %zu [s fs]   %9.1f %9.1f %+9.1f\n", test.c_str(), s, k + 1,
+                  scaling.TimeToFull(sim.time_to_check_yaw_s[k]), m.time_to_check_yaw_s[k],
+                  scaling.TimeToFull(sim.time_to_check_yaw_s[k]) - m.time_to_check_yaw_s[k]);
+    }
+    std::printf("%-8s %-6s initial turning time [s fs] %9.1f %9.1f %+9.1f  (to the switching heading)\n", test.c_str(), s,
+                scaling.TimeToFull(sim.initial_turning_time_to_switching_heading_s), m.initial_turning_time_to_switching_heading_s,
+                scaling.TimeToFull(sim.initial_turning_time_to_switching_heading_s) - m.initial_turning_time_to_switching_heading_s);
+    if (sim.initial_turning_time_to_rudder_reversal_s && m.initial_turning_time_to_rudder_reversal_s) {
+      std::printf("%-8s %-6s initial turning time [s fs] %9.1f %9.1f %+9.1f  (to the rudder reversal)\n", test.c_str(), s,
+                  scaling.TimeToFull(*sim.initial_turning_time_to_rudder_reversal_s), *m.initial_turning_time_to_rudder_reversal_s,
+                  scaling.TimeToFull(*sim.initial_turning_time_to_rudder_reversal_s) - *m.initial_turning_time_to_rudder_reversal_s);
+    }
     ASSERT_GE(sim.overshoot_deg.size(), 2u);
     ASSERT_GE(m.overshoot_deg.size(), 2u);
+  }
+}
+
+
+// Column `column` of particulars.csv by quantity (the first field; values are plain numbers
+// where this test reads them).
+std::map<std::string, double> Particulars(int column) {
+  std::ifstream in(std::string(PLANING_REFDATA_DIR) + "/kvlcc2_mmg_yasukawa2015/particulars.csv");
+  std::map<std::string, double> out;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) f.push_back(cell);
+    if (static_cast<int>(f.size()) > column) {
+      try {
+        out[f[0]] = std::stod(f[column]);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return out;
+}
+
+TEST_F(Kvlcc2Marin, FullScaleParticularsFileIsTheShipScaledToTheModel) {
+  const Vessel full = LoadVesselFile(std::string(PLANING_SOURCE_DIR) + "/vessels/kvlcc2_mmg_fullscale_particulars.yaml");
+  const auto ship = Particulars(1), model = Particulars(2);
+  const double lambda = ship.at("Lpp") / full.particulars.length;
+  // Both files are written to six significant digits.
+  constexpr double kFileDigits = 1e-5;
+  auto expect_scaled = [&](const char* quantity, double value, int power) {
+    EXPECT_NEAR(value / (ship.at(quantity) / std::pow(lambda, power)), 1.0, kFileDigits) << quantity;
+  };
+  expect_scaled("B", full.particulars.beam, 1);
+  expect_scaled("d (draught)", full.particulars.draught, 1);
+  expect_scaled("volume", full.particulars.displacement_volume, 3);
+  expect_scaled("x_G", full.mass.cg_from_cor.x(), 1);
+  expect_scaled("D_P", full.propellers.at(0).diameter, 1);
+  expect_scaled("A_R", full.rudders.at(0).area, 2);
+  EXPECT_NEAR(full.rudders.at(0).propeller_height_ratio, ship.at("D_P") / ship.at("H_R"), kFileDigits);
+  EXPECT_NEAR(full.hull.reference().draught, full.particulars.draught, 1e-15);
+  // The other file holds the model column.
+  EXPECT_DOUBLE_EQ(vessel_.particulars.draught, model.at("d (draught)"));
+  EXPECT_DOUBLE_EQ(vessel_.mass.cg_from_cor.x(), model.at("x_G"));
+
+  // What the choice changes, at 15.5 kn full scale.
+  const FroudeScaling to_ship(lambda, 1000.0, 1000.0);
+  const double speed = to_ship.SpeedToModel(KnotsToMetresPerSecond(15.5));
+  std::printf("\nKVLCC2, model-scale (L7) against full-scale particulars scaled to 7 m, at 15.5 kn\n");
+  std::printf("%-34s %12s %12s %9s\n", "metric", "L7 column", "full scale", "change");
+  for (const int side : {1, -1}) {
+    const auto a = SimulateTurningCircle(vessel_, {speed, side * DegToRad(35.0), 0.0}).metrics;
+    const auto b = SimulateTurningCircle(full, {speed, side * DegToRad(35.0), 0.0}).metrics;
+    const char* name = side > 0 ? "starboard" : "port";
+    const std::pair<const char*, std::pair<double, double>> rows[] = {
+        {"advance [L]", {a.advance_m, b.advance_m}},
+        {"transfer [L]", {a.transfer_m, b.transfer_m}},
+        {"tactical diameter [L]", {a.tactical_diameter_m, b.tactical_diameter_m}},
+        {"steady diameter [L]", {*a.steady_turning_diameter_m, *b.steady_turning_diameter_m}}};
+    for (const auto& [label, v] : rows) {
+      std::printf("35 deg %-9s %-21s %9.4f %12.4f %+8.2f %%\n", name, label, v.first / 7.0, v.second / 7.0,
+                  100.0 * (v.second / v.first - 1.0));
+      // The readings differ by 1 to 2 % in draught and x_G; a metric moving by more than that
+      // would point to a transcription error in one of the files.
+      EXPECT_LT(std::abs(v.second / v.first - 1.0), 0.02) << name << " " << label;
+    }
+  }
+  for (const double angle : {10.0, 20.0}) {
+    const ZigZagSpec spec{speed, DegToRad(angle), DegToRad(angle), 1, 5};
+    const auto a = SimulateZigZag(vessel_, spec).metrics;
+    const auto b = SimulateZigZag(full, spec).metrics;
+    for (std::size_t k = 0; k < 2; ++k) {
+      std::printf("%2.0f/%-2.0f zig-zag overshoot %zu [deg]        %12.3f %12.3f %+8.3f deg\n", angle, angle, k + 1,
+                  a.overshoot_deg[k], b.overshoot_deg[k], b.overshoot_deg[k] - a.overshoot_deg[k]);
+    }
   }
 }
 

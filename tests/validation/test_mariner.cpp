@@ -12,10 +12,18 @@
 // 3. Nomoto gain K = r/delta from direct spirals at +-1 and +-2 deg (about delta = 0 and
 //    about the neutral rudder of straight running) and at +-0.1 deg, against the linear
 //    theory of the loaded derivatives and MSS's K = 0.185 1/s.
-// 4. 35 deg turning circles and 20/20 zig-zags to both sides: the table is printed, and only
+// 4. The trimmed approach: straight running solved with the neutral rudder that balances
+//    Y0, N0, checked against the linear theory of the derivatives and against a long run
+//    from the zero-rudder start at that rudder; the linear stability about it against MSS's
+//    linear Nomoto model (K = 0.185 1/s, T = 107.3 s) and a second derivation of that model
+//    from the file's derivatives.
+// 5. 35 deg turning circles and 20/20 zig-zags to both sides: the table is printed, and only
 //    physically necessary facts are asserted (no published manoeuvre numbers exist for this
-//    model, PROVENANCE.md).
+//    model, PROVENANCE.md). 10/10 zig-zags from the trimmed approach: port and starboard
+//    initial turning distances differ by no more than the model's own asymmetry.
 #include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -31,6 +39,7 @@
 
 #include "libsim/conventions.hpp"
 #include "libsim/dynamics.hpp"
+#include "libsim/equilibrium.hpp"
 #include "libsim/manoeuvres.hpp"
 #include "libsim/vessel_io.hpp"
 
@@ -329,14 +338,122 @@ TEST_F(Mariner, LinearNomotoGainAgreesWithMss) {
   EXPECT_LT(about_straight[1], 0.0);
 }
 
-// A start that departs from straight running: MSS's turncircle.m and zigzag.m start at
-// du = v = r = 0, which with Y0, N0 is not an equilibrium; libsim's default settles 20 L/U
-// with the rudder at zero first (into the asymmetry's slow starboard turn).
+TEST_F(Mariner, TrimmedApproachBalancesTheAsymmetryWithTheNeutralRudder) {
+  const double L = vessel_.particulars.length;
+  const StraightRunning trim = SolveStraightRunning(vessel_, U0());
+  // Linear theory of the file's derivatives (MSS signs: delta positive to port), at v' and
+  // delta' small: Y'0 + Y'v v' + Y'd d = 0, N'0 + N'v v' + N'd d = 0, so in our sign
+  // (delta = -d) the neutral rudder is -d. The terms left out (Y'vdd v' d^2, Y'0u u', the
+  // cubic ones) are below 1e-3 of the kept ones at v' ~ 1e-3, d ~ 0.02 and u' ~ 2e-4 (the
+  // surge perturbation of the trimmed speed); 1 % of the angle covers them.
+  const auto& c = mss_.c;
+  const double det = c.at("Yv") * c.at("Nd") - c.at("Nv") * c.at("Yd");
+  const double d_linear = (-c.at("Yv") * c.at("N0") + c.at("Nv") * c.at("Y0")) / det;
+  const double v_linear = (-c.at("Y0") * c.at("Nd") + c.at("N0") * c.at("Yd")) / det;
+  std::printf("\nMariner trimmed at U0: neutral rudder %+.4f deg (linear theory %+.4f), v' %.3e (linear %.3e), "
+              "speed %.5f m/s, drift %+.4f deg, %d iterations\n",
+              RadToDeg(trim.neutral_delta), RadToDeg(-d_linear), trim.state(7) / trim.speed, v_linear, trim.speed,
+              RadToDeg(trim.drift), trim.iterations);
+  constexpr double kLinearTheoryFraction = 0.01;
+  EXPECT_NEAR(trim.neutral_delta, -d_linear, kLinearTheoryFraction * std::abs(d_linear));
+  EXPECT_NEAR(trim.state(7) / trim.speed, v_linear, kLinearTheoryFraction * std::abs(v_linear));
+  // No propeller: the speed follows from the hull's surge terms, a hair below U0 (X'dd d^2).
+  EXPECT_FALSE(trim.speed_imposed);
+  EXPECT_NEAR(trim.speed / U0(), 1.0, 1e-3);
+
+  // A second route: from the zero-rudder start (the slow starboard turn of the asymmetry),
+  // the rudder put to the solved neutral angle and held until the rate of turn no longer
+  // changes by 1e-12 rad/s per L/U: the ship settles on a straight course.
+  SimulationOptions zero;
+  zero.approach = SimulationOptions::Approach::kZeroRudder;
+  SpiralSpec spec;
+  spec.approach_speed = U0();
+  spec.rudder_angles = {trim.neutral_delta};
+  spec.steady_rate_tolerance = 1e-12;
+  spec.max_step_lengths = 3000.0;
+  const SpiralResult settle = SimulateDirectSpiral(vessel_, spec, zero);
+  ASSERT_TRUE(settle.points.front().steady);
+  // 1e-12 rad/s per L/U over the remaining decay time T = 107 s = 5 L/U leaves 1e-11 rad/s;
+  // the rate at 1 deg of rudder is K 1 deg = 3e-3 rad/s.
+  EXPECT_LT(std::abs(DegToRad(settle.points.front().rate_of_turn_degps)), 1e-10);
+  EXPECT_NEAR(settle.points.front().speed_mps, trim.speed, 1e-6 * trim.speed);
+
+  // What the zero-rudder approach gives instead (the observation): at the execute
+  // the ship turns to starboard at about 0.17 deg/s, drifts, and is 1 % slow.
+  const ApproachState at_zero = SolveApproach(vessel_, U0(), zero);
+  const ApproachState trimmed = SolveApproach(vessel_, U0());
+  std::printf("approach at the execute: zero rudder r = %+.4f deg/s, U = %.4f m/s; trimmed r = %+.2e deg/s, U = %.4f m/s\n",
+              RadToDeg(at_zero.heading_rate), at_zero.speed, RadToDeg(trimmed.heading_rate), trimmed.speed);
+  EXPECT_GT(RadToDeg(at_zero.heading_rate), 0.1);
+  EXPECT_LT(std::abs(trimmed.heading_rate), 1e-12 * U0() / L);
+  EXPECT_NEAR(trimmed.neutral_delta, trim.neutral_delta, 1e-12);
+}
+
+TEST_F(Mariner, StabilityAboutTheTrimmedStateIsMssLinearNomotoModel) {
+  // MSS's K = 0.185 1/s and T = 107.3 s are the first-order Nomoto model of the linear
+  // sway-yaw equations of these derivatives (Fossen 2011, section 7.1: T1 = 118, T2 = 7.8,
+  // T3 = 18.5 s, T = T1 + T2 - T3). The same model from the file, as a second route: the
+  // prime mass and damping matrices (MSS's m22, m23, m32, m33 and Y'v, Y'r, N'v, N'r, the
+  // rigid-body terms lumped in), poles -1/T1', -1/T2' and zero -1/T3' of r'/delta, times L/U.
+  const auto& c = mss_.c;
+  const double L = vessel_.particulars.length, U = U0();
+  Eigen::Matrix2d M, A;
+  M << c.at("m") - c.at("Yvdot"), c.at("m") * c.at("xG") - c.at("Yrdot"), c.at("m") * c.at("xG") - c.at("Nvdot"),
+      c.at("Iz") - c.at("Nrdot");
+  A << c.at("Yv"), c.at("Yr"), c.at("Nv"), c.at("Nr");
+  const Eigen::Vector2d b = -Eigen::Vector2d(c.at("Yd"), c.at("Nd"));  // our rudder sign
+  const Eigen::Vector2cd poles = (M.inverse() * A).eigenvalues();
+  const double zero = (A(0, 0) * b(1) - A(1, 0) * b(0)) / (M(0, 0) * b(1) - M(1, 0) * b(0));
+  const double T1 = -1.0 / poles(0).real() * L / U, T2 = -1.0 / poles(1).real() * L / U, T3 = -1.0 / zero * L / U;
+  const double T_linear = T1 + T2 - T3;
+  const double K_linear = A.lu().solve(-b)(1) * U / L;
+
+  const StraightLineStability st = AnalyseStraightLineStability(vessel_, U0());
+  std::printf("\nMariner linear Nomoto model: about the trimmed state K = %.5f 1/s, T = %.3f s; from the file's "
+              "linear derivatives K = %.5f 1/s, T = %.3f s (T1 %.1f, T2 %.2f, T3 %.2f s); MSS K = %.3f, T = %.1f s\n"
+              "  C = %.4e N^2 s^2, C' = %.4e (linear derivatives: %.4e); largest eigenvalue real part %.5f 1/s\n",
+              st.nomoto_gain, st.nomoto_time_constant, K_linear, T_linear, std::max(T1, T2), std::min(T1, T2), T3,
+              particulars_.at("Nomoto_K"), particulars_.at("Nomoto_T"), st.criterion, st.criterion_prime,
+              A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0), st.largest_real_part);
+  // MSS's K is quoted to 3 digits: half a unit of the last one. Its T = 107.3 s is what
+  // T1 + T2 - T3 gives with each time constant rounded to three digits (118 + 7.8 - 18.5 from
+  // 118.0, 7.76 and 18.53 s here), so the rounding of the three, 0.5 + 0.05 + 0.05 s, bounds
+  // the difference.
+  EXPECT_NEAR(K_linear, particulars_.at("Nomoto_K"), 0.0005);
+  EXPECT_NEAR(T_linear, particulars_.at("Nomoto_T"), 0.6);
+  // About the trimmed state the nonlinear terms enter at v' ~ 1e-3 and delta ~ 0.02 rad
+  // (Y'vdd delta^2 against Y'v: 4e-4 relative; Y'vvv v'^2: 3e-6), and the surge equation
+  // couples in at second order: 0.2 % covers them.
+  constexpr double kTrimmedStateFraction = 2e-3;
+  EXPECT_NEAR(st.nomoto_gain / K_linear, 1.0, kTrimmedStateFraction);
+  EXPECT_NEAR(st.nomoto_time_constant / T_linear, 1.0, kTrimmedStateFraction);
+  EXPECT_NEAR(st.criterion_prime / (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)), 1.0, kTrimmedStateFraction);
+  // Hence, directly: the trimmed state's figures are MSS's within both allowances.
+  EXPECT_NEAR(st.nomoto_gain, particulars_.at("Nomoto_K"), 0.0005 + kTrimmedStateFraction * K_linear);
+  EXPECT_NEAR(st.nomoto_time_constant, particulars_.at("Nomoto_T"), 0.6 + kTrimmedStateFraction * T_linear);
+  EXPECT_TRUE(st.stable);
+  EXPECT_NEAR(st.about.neutral_delta, SolveStraightRunning(vessel_, U0()).neutral_delta, 1e-12);
+}
+
+// MSS's turncircle.m and zigzag.m start at du = v = r = 0, which with Y0, N0 is not an
+// equilibrium: the zero-rudder approach with a vanishing settling run.
 SimulationOptions MssStart() {
   SimulationOptions options;
+  options.approach = SimulationOptions::Approach::kZeroRudder;
   options.settle_time = 1e-6;
   options.approach_record_time = 1e-6;
   return options;
+}
+
+// The three starts the tables compare.
+struct Start {
+  const char* name;
+  SimulationOptions options;
+};
+std::vector<Start> Starts() {
+  SimulationOptions settled;
+  settled.approach = SimulationOptions::Approach::kZeroRudder;
+  return {{"MSS (r = 0)", MssStart()}, {"settled at delta = 0", settled}, {"trimmed (neutral)", SimulationOptions{}}};
 }
 
 TEST_F(Mariner, TurningCirclesAt35DegToBothSides) {
@@ -345,12 +462,11 @@ TEST_F(Mariner, TurningCirclesAt35DegToBothSides) {
   std::printf("%-10s %-22s %8s %8s %8s %8s %9s %9s\n", "side", "start", "advance", "transfer", "tactical",
               "steady D", "loss [-]", "r [deg/s]");
   for (const int side : {1, -1}) {
-    for (const bool mss_start : {true, false}) {
-      const TurningCircleResult run = SimulateTurningCircle(
-          vessel_, {U0(), side * DegToRad(35.0), 0.0}, mss_start ? MssStart() : SimulationOptions{});
+    for (const Start& start : Starts()) {
+      const TurningCircleResult run = SimulateTurningCircle(vessel_, {U0(), side * DegToRad(35.0), 0.0}, start.options);
       const TurningCircleMetrics& m = run.metrics;
       std::printf("%-10s %-22s %8.3f %8.3f %8.3f %8.3f %9.3f %9.3f\n", side > 0 ? "starboard" : "port",
-                  mss_start ? "MSS (r = 0)" : "settled at delta = 0", m.advance_m / L, m.transfer_m / L,
+                  start.name, m.advance_m / L, m.transfer_m / L,
                   m.tactical_diameter_m / L, m.steady_turning_diameter_m.value_or(NAN) / L,
                   m.speed_loss_fraction.value_or(NAN), m.steady_rate_of_turn_degps.value_or(NAN));
       EXPECT_EQ(m.direction, side);
@@ -382,26 +498,64 @@ TEST_F(Mariner, ZigZags20By20ToBothSides) {
   std::printf("%-10s %-22s %11s %11s %11s %13s %10s\n", "first", "start", "overshoot1", "overshoot2",
               "overshoot3", "t_initial [s]", "period [s]");
   for (const int side : {1, -1}) {
-    for (const bool mss_start : {true, false}) {
+    for (const Start& start : Starts()) {
       ZigZagSpec spec;
       spec.approach_speed = U0();
       spec.rudder = DegToRad(20.0);
       spec.heading = DegToRad(20.0);
       spec.first_side = side;
-      const ZigZagResult run = SimulateZigZag(vessel_, spec, mss_start ? MssStart() : SimulationOptions{});
+      const ZigZagResult run = SimulateZigZag(vessel_, spec, start.options);
       const ZigZagMetrics& m = run.metrics;
       auto overshoot = [&](std::size_t k) { return k < m.overshoot_deg.size() ? m.overshoot_deg[k] : NAN; };
       std::printf("%-10s %-22s %11.2f %11.2f %11.2f %13.1f %10.1f\n", side > 0 ? "starboard" : "port",
-                  mss_start ? "MSS (r = 0)" : "settled at delta = 0", overshoot(0), overshoot(1), overshoot(2),
-                  m.initial_turning_time_s, m.period_s.value_or(NAN));
+                  start.name, overshoot(0), overshoot(1), overshoot(2),
+                  m.initial_turning_time_to_switching_heading_s, m.period_s.value_or(NAN));
       EXPECT_EQ(m.first_side, side);
       ASSERT_GE(m.overshoot_deg.size(), 2u);
       // The yaw rate built up at the switch carries the heading beyond it: an overshoot is
       // positive for any ship with yaw inertia and a rate-limited rudder.
       for (double o : m.overshoot_deg) EXPECT_GT(o, 0.0);
-      EXPECT_GT(m.initial_turning_time_s, 0.0);
+      EXPECT_GT(m.initial_turning_time_to_switching_heading_s, 0.0);
     }
   }
+}
+
+
+TEST_F(Mariner, InitialTurningDistancesToBothSidesDifferOnlyByTheModelsAsymmetry) {
+  // The model's asymmetry at 10 deg of rudder from the neutral one: the steady rates of turn
+  // to starboard and port (solved equilibria) differ by a = |r+ + r-| / (|r+| + |r-|), because
+  // Y0 and N0 vary with the surge (Y'0u, Y'0uu) and the ship slows in the turn, where the
+  // neutral rudder no longer balances them. Early in a turn the heading grows as K delta
+  // t^2 / (2 T), so the time and distance to 10 deg scale as the rate's inverse square root:
+  // their relative asymmetry should be about a / 2, and at most a.
+  const double L = vessel_.particulars.length;
+  const auto plus = SimulateTurningCircle(vessel_, {U0(), DegToRad(10.0), 0.0});
+  const auto minus = SimulateTurningCircle(vessel_, {U0(), -DegToRad(10.0), 0.0});
+  ASSERT_TRUE(plus.steady_turn && minus.steady_turn);
+  const double r_plus = plus.steady_turn->rate_of_turn, r_minus = minus.steady_turn->rate_of_turn;
+  const double model_asymmetry = std::abs(r_plus + r_minus) / (std::abs(r_plus) + std::abs(r_minus));
+  std::printf("\nMariner 10/10 zig-zags: initial turning distance (to 10 deg of heading) in L; the model's "
+              "asymmetry at 10 deg of rudder: %.2f %% (steady r %+.5f and %+.5f deg/s)\n",
+              100.0 * model_asymmetry, RadToDeg(r_plus), RadToDeg(r_minus));
+  std::printf("%-22s %10s %10s %12s\n", "start", "starboard", "port", "asymmetry");
+  double trimmed_asymmetry = 0.0, zero_rudder_asymmetry = 0.0;
+  for (const Start& start : Starts()) {
+    double d[2];
+    for (int k = 0; k < 2; ++k) {
+      ZigZagSpec spec{U0(), DegToRad(10.0), DegToRad(10.0), k == 0 ? 1 : -1, 5};
+      d[k] = SimulateZigZag(vessel_, spec, start.options).metrics.initial_turning_distance_m;
+    }
+    const double asymmetry = std::abs(d[0] - d[1]) / (d[0] + d[1]);
+    std::printf("%-22s %10.4f %10.4f %11.2f %%\n", start.name, d[0] / L, d[1] / L, 100.0 * asymmetry);
+    if (start.options.approach == SimulationOptions::Approach::kTrimmed) trimmed_asymmetry = asymmetry;
+    if (start.options.approach == SimulationOptions::Approach::kZeroRudder && start.options.settle_time == 0.0) {
+      zero_rudder_asymmetry = asymmetry;
+    }
+  }
+  EXPECT_LE(trimmed_asymmetry, model_asymmetry);
+  // The zero-rudder start turns the slow starboard turn of the asymmetry into an artificial
+  // difference many times larger (1.16 L against 2.16 L).
+  EXPECT_GT(zero_rudder_asymmetry, 10.0 * model_asymmetry);
 }
 
 }  // namespace

@@ -32,7 +32,53 @@ namespace {
 struct Row {
   std::string name;
   double simulated = std::nan(""), measured = std::nan(""), uncertainty = std::nan("");
+  std::string status;  ///< empty when compared; otherwise why the simulation has no value
 };
+
+// The sign convention of every angle in the outputs.
+const char* kSignConvention =
+    "rudder and nozzle angles > 0 turn the craft to starboard and heading changes > 0 are to starboard (a file "
+    "recorded with another convention, such as MARIN's port-positive rudder, is converted on reading); rudder "
+    "angles are relative to the neutral rudder of the approach unless called absolute";
+
+// How one side (trial or simulation) ran the manoeuvre.
+struct RunFacts {
+  std::optional<double> execute_time;       // [s] at the side's own scale
+  std::optional<double> neutral_rudder;     // [rad]
+  std::optional<double> rudder;             // [rad] from the neutral, signed
+  std::optional<double> switching_heading;  // [rad]
+  std::optional<double> approach_speed;     // [m/s] full scale
+  std::string note;
+};
+
+json FactsJson(const RunFacts& f) {
+  json j;
+  if (f.execute_time) j["execute_time_s"] = *f.execute_time;
+  if (f.neutral_rudder) j["neutral_rudder_deg"] = RadToDeg(*f.neutral_rudder);
+  if (f.rudder) j["rudder_from_neutral_deg"] = RadToDeg(*f.rudder);
+  if (f.switching_heading) j["switching_heading_deg"] = RadToDeg(*f.switching_heading);
+  if (f.approach_speed) j["approach_speed_kn"] = MetresPerSecondToKnots(*f.approach_speed);
+  if (!f.note.empty()) j["note"] = f.note;
+  return j;
+}
+
+std::string FactsText(const RunFacts& f) {
+  std::ostringstream s;
+  s.precision(4);
+  const char* sep = "";
+  auto item = [&](const std::string& text) {
+    s << sep << text;
+    sep = ", ";
+  };
+  char buf[96];
+  if (f.approach_speed) { std::snprintf(buf, sizeof buf, "approach %.2f kn", MetresPerSecondToKnots(*f.approach_speed)); item(buf); }
+  if (f.execute_time) { std::snprintf(buf, sizeof buf, "execute at t = %.2f s", *f.execute_time); item(buf); }
+  if (f.neutral_rudder) { std::snprintf(buf, sizeof buf, "neutral rudder %+.2f deg", RadToDeg(*f.neutral_rudder)); item(buf); }
+  if (f.rudder) { std::snprintf(buf, sizeof buf, "rudder %+.2f deg from neutral", RadToDeg(*f.rudder)); item(buf); }
+  if (f.switching_heading) { std::snprintf(buf, sizeof buf, "switching heading %.1f deg", RadToDeg(*f.switching_heading)); item(buf); }
+  if (!f.note.empty()) item(f.note);
+  return s.str();
+}
 
 // Track in the original-course frame: origin at the execute, original course along +x'.
 void CourseFrame(const Track& tr, double t_execute, double length_scale, std::vector<double>* ahead,
@@ -97,6 +143,7 @@ int main(int argc, char** argv) {
     double speed = 0.0, rudder = 0.0, heading = 0.0;
     std::optional<Track> measured_track;
     double measured_execute = 0.0;
+    RunFacts trial_facts, sim_facts;
     std::vector<std::pair<std::string, double>> measured;
     std::map<std::string, double> uncertainty;
     if (!summary_path.empty()) {
@@ -106,6 +153,10 @@ int main(int argc, char** argv) {
       speed = s.speed;
       rudder = s.rudder;
       heading = s.heading;
+      trial_facts.rudder = rudder;
+      trial_facts.approach_speed = speed;
+      if (kind == "zigzag") trial_facts.switching_heading = heading;
+      trial_facts.note = "summary: no time series; the rudder angle is taken as given from the neutral";
       for (const auto& m : s.metrics) {
         measured.push_back({m.name, m.value});
         uncertainty[m.name] = m.uncertainty;
@@ -119,33 +170,51 @@ int main(int argc, char** argv) {
       measured_execute = execute.time;
       speed = std::hypot(InterpolateAt(measured_track->t, measured_track->u, execute.time),
                          InterpolateAt(measured_track->t, measured_track->v, execute.time));
+      trial_facts.execute_time = execute.time;
+      trial_facts.neutral_rudder = execute.neutral_delta;
+      trial_facts.approach_speed = speed;
       if (kind == "turning") {
         const auto m = AnalyseTurningCircle(*measured_track, execute.time);
-        rudder = InterpolateAt(measured_track->t, measured_track->delta, execute.time + m.time_to_180deg_s);
-        // A measured hard-over angle may read a little beyond the model's gear limit (offset
-        // and rounding of the record): the simulation uses the limit then, and says so.
-        if (std::abs(rudder) > vessel.steering.max_angle) {
-          std::fprintf(stderr, "planing-compare: measured rudder %.2f deg is beyond the gear limit; simulating at %.2f deg\n",
-                       RadToDeg(rudder), RadToDeg(std::copysign(vessel.steering.max_angle, rudder)));
-          rudder = std::copysign(vessel.steering.max_angle, rudder);
-        }
+        // The simulation repeats the trial's rudder from its neutral angle (commanded angles
+        // are relative to the neutral rudder on both sides).
+        rudder = m.rudder;
+        trial_facts.rudder = m.rudder;
+        trial_facts.note = m.steady_note;
         measured = TurningMetricValues(m, 1.0, 1.0);
       } else if (kind == "zigzag") {
-        const double check = DegToRad(vm.count("heading-deg") ? heading_deg : 0.0);
-        // The rudder magnitude first, then the heading defaults to it.
-        // A zig-zag is named by its commanded angle in whole degrees (10/10, 20/20): the
-        // largest absolute rudder before the first reversal, rounded (the record's neutral
-        // offset and rounding blur it by about a degree).
-        const auto probe = AnalyseZigZag(*measured_track, execute.time, check > 0.0 ? check : DegToRad(10.0));
-        double largest = 0.0;
-        for (std::size_t i = 0; i < measured_track->size(); ++i) {
-          const double t = measured_track->t[i];
-          if (t < execute.time || t > probe.switch_times_s.front()) continue;
-          largest = std::max(largest, std::abs(measured_track->delta[i]));
-        }
-        rudder = probe.first_side * DegToRad(std::round(RadToDeg(largest)));
-        heading = check > 0.0 ? check : std::abs(rudder);
-        measured = ZigZagMetricValues(AnalyseZigZag(*measured_track, execute.time, heading), 1.0);
+        // The rudder: the mean of the held rudder angles from the neutral one over the half
+        // cycles (the simulation alternates one angle about its neutral rudder, while a trial's
+        // excursions from its neutral differ from side to side by the neutral offset). The
+        // switching heading: given, or the zig-zag's nominal angle (an x/x test switches at its
+        // rudder angle), the mean absolute held rudder rounded to a whole degree. A first
+        // analysis at that nominal angle (or the given heading) finds the half cycles.
+        const double given = DegToRad(vm.count("heading-deg") ? heading_deg : 0.0);
+        auto held_means = [](const ZigZagMetrics& z) {
+          double relative = 0.0, absolute = 0.0;
+          for (double d : z.held_rudder) {
+            relative += std::abs(d);
+            absolute += std::abs(d + z.neutral_rudder);
+          }
+          const double n = static_cast<double>(std::max<std::size_t>(z.held_rudder.size(), 1));
+          return std::pair{relative / n, absolute / n};
+        };
+        const auto probe = AnalyseZigZag(*measured_track, execute.time, given > 0.0 ? given : DegToRad(10.0));
+        const double nominal = DegToRad(std::round(RadToDeg(held_means(probe).second)));
+        heading = given > 0.0 ? given : nominal;
+        if (!(heading > 0.0)) throw InputError(trial_name + ": the zig-zag's rudder reads less than 0.5 deg; give --heading-deg");
+        const auto m = AnalyseZigZag(*measured_track, execute.time, heading);
+        const auto [relative, absolute] = held_means(m);
+        rudder = m.first_side * relative;
+        trial_facts.rudder = rudder;
+        trial_facts.switching_heading = heading;
+        char note[400];
+        std::snprintf(note, sizeof note,
+                      "switching heading %s; held rudder %.2f deg from neutral (%.2f deg absolute) on average over %zu half "
+                      "cycles; extrema %s",
+                      given > 0.0 ? "given" : "the nominal angle (mean absolute held rudder, rounded)", RadToDeg(relative),
+                      RadToDeg(absolute), m.held_rudder.size(), m.extremum_method.c_str());
+        trial_facts.note = note;
+        measured = ZigZagMetricValues(m, 1.0);
       } else {
         throw InputError("--manoeuvre: expected turning or zigzag, got '" + kind + "'");
       }
@@ -154,25 +223,51 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "planing-compare: %s at %.2f kn, rudder %+.1f deg\n", kind.c_str(), MetresPerSecondToKnots(speed),
                  RadToDeg(rudder));
 
-    // The simulation.
+    // The simulation, from the model's trimmed approach; a rudder from the neutral angle that
+    // the model's gear cannot reach is limited to its stop, and that is said in the terms of
+    // angles from the neutral rudder on both sides.
+    const ApproachState approach = SolveApproach(vessel, model_speed);
+    const double reach = vessel.steering.max_angle - (rudder > 0 ? approach.neutral_delta : -approach.neutral_delta);
+    if (std::abs(rudder) > reach) {
+      char note[240];
+      std::snprintf(note, sizeof note,
+                    "the trial's rudder %+.2f deg from its neutral is beyond the model's reach of %.2f deg from its neutral "
+                    "(%+.2f deg; gear limit %.2f deg): simulated at %+.2f deg", RadToDeg(rudder), RadToDeg(reach),
+                    RadToDeg(approach.neutral_delta), RadToDeg(vessel.steering.max_angle), RadToDeg(std::copysign(reach, rudder)));
+      std::fprintf(stderr, "planing-compare: %s\n", note);
+      sim_facts.note = note;
+      rudder = std::copysign(reach, rudder);
+    }
     SimulationRecord record;
     std::vector<std::pair<std::string, double>> simulated;
     if (kind == "turning") {
       const auto r = SimulateTurningCircle(vessel, {model_speed, rudder, 0.0});
       simulated = TurningMetricValues(r.metrics, ls, ts);
       record = r.record;
+      sim_facts.note += std::string(sim_facts.note.empty() ? "" : "; ") + "steady turn: " +
+                        SteadyTurnMethodName(r.metrics.steady_method) + " (" + r.metrics.steady_note + ")";
     } else {
       ZigZagSpec spec{model_speed, std::abs(rudder), heading, rudder > 0 ? 1 : -1, 5};
       const auto r = SimulateZigZag(vessel, spec);
       simulated = ZigZagMetricValues(r.metrics, ts);
       record = r.record;
+      sim_facts.switching_heading = heading;
+      sim_facts.note += std::string(sim_facts.note.empty() ? "" : "; ") + "extrema " + r.metrics.extremum_method;
     }
+    sim_facts.execute_time = record.execute_time * ts;
+    sim_facts.neutral_rudder = record.approach.neutral_delta;
+    sim_facts.rudder = rudder;
+    sim_facts.approach_speed = scaling ? scaling->SpeedToFull(record.approach.speed) : record.approach.speed;
     for (const auto& [name, value] : measured) {
       Row row;
       row.name = name;
       row.measured = value;
       if (uncertainty.count(name)) row.uncertainty = uncertainty[name];
       for (const auto& [sname, svalue] : simulated) if (sname == name) row.simulated = svalue;
+      if (!std::isfinite(row.simulated)) {
+        const std::string reason = NotModelledReason(vessel, name);
+        row.status = reason.empty() ? "not produced by the simulation" : "not modelled (" + reason + ")";
+      }
       rows.push_back(row);
     }
 
@@ -184,16 +279,29 @@ int main(int argc, char** argv) {
     j["trial"] = trial_name;
     j["manoeuvre"] = kind;
     j["speed_kn"] = MetresPerSecondToKnots(speed);
-    j["rudder_deg"] = RadToDeg(rudder);
+    j["rudder_from_neutral_deg"] = RadToDeg(rudder);
     j["scale"] = ls;
+    j["sign_convention"] = kSignConvention;
+    j["trial_run"] = FactsJson(trial_facts);
+    j["simulated_run"] = FactsJson(sim_facts);
     std::ostringstream md;
     md << "# " << vessel.name << " against " << trial_name << "\n\n" << kind << " at "
-       << MetresPerSecondToKnots(speed) << " kn, rudder " << RadToDeg(rudder) << " deg; model scale 1:" << ls << ".\n\n"
+       << MetresPerSecondToKnots(speed) << " kn, rudder " << RadToDeg(rudder) << " deg from the neutral rudder; model scale 1:"
+       << ls << ".\n\n"
+       << "Sign convention: " << kSignConvention << ".\n\n"
+       << "- Trial: " << FactsText(trial_facts) << ".\n"
+       << "- Simulation (full scale): " << FactsText(sim_facts) << ".\n\n"
        << "| metric | simulated | measured | uncertainty | difference | ratio |\n|---|---|---|---|---|---|\n";
     json table = json::array();
     for (const auto& r : rows) {
       const double diff = r.simulated - r.measured, ratio = r.simulated / r.measured;
-      json row = {{"metric", r.name}, {"simulated", r.simulated}, {"measured", r.measured}};
+      json row = {{"metric", r.name}, {"measured", r.measured}};
+      if (r.status.empty()) {
+        row["simulated"] = r.simulated;
+      } else {
+        row["simulated"] = nullptr;
+        row["status"] = r.status;
+      }
       if (std::isfinite(r.uncertainty)) row["uncertainty"] = r.uncertainty;
       if (std::isfinite(diff)) {
         row["difference"] = diff;
@@ -201,9 +309,14 @@ int main(int argc, char** argv) {
         if (std::isfinite(r.uncertainty) && r.uncertainty > 0) row["difference_in_uncertainties"] = diff / r.uncertainty;
       }
       table.push_back(row);
-      char line[256];
-      std::snprintf(line, sizeof line, "| %s | %.4g | %.4g | %s | %+.4g | %.3f |\n", r.name.c_str(), r.simulated, r.measured,
-                    std::isfinite(r.uncertainty) ? std::to_string(r.uncertainty).substr(0, 6).c_str() : "-", diff, ratio);
+      char line[320];
+      const std::string u = std::isfinite(r.uncertainty) ? std::to_string(r.uncertainty).substr(0, 6) : "-";
+      if (r.status.empty()) {
+        std::snprintf(line, sizeof line, "| %s | %.4g | %.4g | %s | %+.4g | %.3f |\n", r.name.c_str(), r.simulated, r.measured,
+                      u.c_str(), diff, ratio);
+      } else {
+        std::snprintf(line, sizeof line, "| %s | %s | %.4g | %s | - | - |\n", r.name.c_str(), r.status.c_str(), r.measured, u.c_str());
+      }
       md << line;
     }
     j["metrics"] = table;

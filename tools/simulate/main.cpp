@@ -14,6 +14,7 @@
 
 #include "libsim/conventions.hpp"
 #include "libsim/errors.hpp"
+#include "libsim/imo_criteria.hpp"
 #include "libsim/manoeuvre_io.hpp"
 #include "libsim/manoeuvres.hpp"
 #include "libsim/svg_plot.hpp"
@@ -76,10 +77,59 @@ PlotSeries Line(const std::string& label, std::vector<double> x, std::vector<dou
   return s;
 }
 
-json TurningJson(const TurningCircleMetrics& m, const OutputScale& s, double L) {
+// The sign convention every angle in metrics.json follows.
+const char* kSignConvention =
+    "angles in degrees; rudder and nozzle angles > 0 turn the craft to starboard; heading changes > 0 are to "
+    "starboard; commanded rudder angles (rudder_deg) are relative to the neutral rudder of the approach";
+
+json ApproachJson(const ApproachState& a, const OutputScale& s) {
+  json j;
+  j["method"] = a.method == SimulationOptions::Approach::kTrimmed
+                    ? "trimmed: straight steady running solved as an equilibrium; commands relative to the neutral rudder"
+                    : "zero rudder: a settling run with the rudder at zero; commands absolute";
+  j["speed_mps"] = s.Speed(a.speed);
+  j["speed_kn"] = MetresPerSecondToKnots(s.Speed(a.speed));
+  j["speed_imposed"] = a.speed_imposed;
+  j["surge_balanced"] = a.surge_balanced;
+  if (!a.surge_balanced) {
+    j["note"] = "nothing in the model balances the resistance at this speed (no propeller or waterjet): the craft is "
+                "started at the speed as if towed and decelerates from there";
+  }
+  j["neutral_rudder_deg"] = RadToDeg(a.neutral_delta);
+  j["drift_deg"] = RadToDeg(a.drift);
+  j["heel_deg"] = RadToDeg(a.heel);
+  j["trim_deg"] = RadToDeg(a.trim);
+  j["sinkage_m"] = s.Length(a.sinkage);
+  j["heading_rate_degps"] = RadToDeg(s.Rate(a.heading_rate));
+  json rates = json::array(), thrusts = json::array();
+  for (double n : a.propulsion.propeller_rates) rates.push_back(s.froude ? n / std::sqrt(s.froude->scale()) : n);
+  for (double t : a.propulsion.waterjet_thrusts) thrusts.push_back(s.Force(t));
+  j["propeller_rates_rps"] = rates;
+  j["waterjet_thrusts_N"] = thrusts;
+  return j;
+}
+
+// Metrics the vessel model cannot produce (a frozen degree of freedom) are listed with the
+// reason under "not_modelled" instead of being written as zeros.
+void MarkNotModelled(const Vessel& vessel, json& j) {
+  json not_modelled;
+  for (const std::string name : {"steady_heel_deg", "max_heel_deg", "steady_trim_deg", "steady_sinkage_m"}) {
+    const std::string reason = NotModelledReason(vessel, name);
+    if (reason.empty()) continue;
+    j.erase(name);
+    not_modelled[name] = reason;
+  }
+  if (!not_modelled.empty()) j["not_modelled"] = not_modelled;
+}
+
+json TurningJson(const TurningCircleMetrics& m, const ApproachState& a, const OutputScale& s, const Vessel& vessel) {
+  const double L = vessel.particulars.length;
   json j;
   j["direction"] = m.direction > 0 ? "starboard" : "port";
   j["approach_speed_mps"] = s.Speed(m.approach_speed_mps);
+  j["execute_time_s"] = s.Time(m.execute_time_s);
+  j["neutral_rudder_deg"] = RadToDeg(a.neutral_delta);
+  j["rudder_deg"] = RadToDeg(m.rudder);
   j["advance_m"] = s.Length(m.advance_m);
   j["transfer_m"] = s.Length(m.transfer_m);
   j["tactical_diameter_m"] = s.Length(m.tactical_diameter_m);
@@ -88,6 +138,10 @@ json TurningJson(const TurningCircleMetrics& m, const OutputScale& s, double L) 
   j["time_to_90deg_s"] = s.Time(m.time_to_90deg_s);
   j["time_to_180deg_s"] = s.Time(m.time_to_180deg_s);
   j["distance_to_10deg_heading_m"] = s.Length(m.distance_to_10deg_heading_m);
+  j["steady_method"] = SteadyTurnMethodName(m.steady_method);
+  j["steady_state_reached"] = m.steady_state_reached;
+  if (m.steady_deviation) j["steady_deviation_percent"] = 100.0 * *m.steady_deviation;
+  j["steady_note"] = m.steady_note;
   if (m.steady_turning_diameter_m) j["steady_turning_diameter_m"] = s.Length(*m.steady_turning_diameter_m);
   if (m.steady_speed_mps) j["steady_speed_mps"] = s.Speed(*m.steady_speed_mps);
   if (m.speed_loss_fraction) j["speed_loss_percent"] = 100.0 * *m.speed_loss_fraction;
@@ -97,17 +151,25 @@ json TurningJson(const TurningCircleMetrics& m, const OutputScale& s, double L) 
   if (m.steady_trim_deg) j["steady_trim_deg"] = *m.steady_trim_deg;
   if (m.steady_sinkage_m) j["steady_sinkage_m"] = s.Length(*m.steady_sinkage_m);
   j["max_heel_deg"] = m.max_heel_deg;
+  MarkNotModelled(vessel, j);
   return j;
 }
 
-json ZigZagJson(const ZigZagMetrics& m, const OutputScale& s, double L) {
+json ZigZagJson(const ZigZagMetrics& m, const ApproachState& a, const OutputScale& s, double L) {
   json j;
   j["rudder_deg"] = m.rudder_deg;
-  j["heading_deg"] = m.heading_deg;
+  j["switching_heading_deg"] = m.heading_deg;
   j["first_side"] = m.first_side > 0 ? "starboard" : "port";
-  j["initial_turning_time_s"] = s.Time(m.initial_turning_time_s);
+  j["approach_speed_mps"] = s.Speed(a.speed);
+  j["execute_time_s"] = s.Time(m.execute_time_s);
+  j["neutral_rudder_deg"] = RadToDeg(a.neutral_delta);
+  j["initial_turning_time_to_switching_heading_s"] = s.Time(m.initial_turning_time_to_switching_heading_s);
+  if (m.initial_turning_time_to_rudder_reversal_s) {
+    j["initial_turning_time_to_rudder_reversal_s"] = s.Time(*m.initial_turning_time_to_rudder_reversal_s);
+  }
   j["initial_turning_distance_m"] = s.Length(m.initial_turning_distance_m);
   j["initial_turning_distance_per_length"] = m.initial_turning_distance_m / L;
+  j["extremum_method"] = m.extremum_method;
   for (std::size_t k = 0; k < m.overshoot_deg.size(); ++k) {
     j["overshoot_" + std::to_string(k + 1) + "_deg"] = m.overshoot_deg[k];
     j["time_to_check_yaw_" + std::to_string(k + 1) + "_s"] = s.Time(m.time_to_check_yaw_s[k]);
@@ -174,45 +236,27 @@ std::string TimeHistorySvg(const std::string& title, const SimulationRecord& rec
 }
 
 
-// IMO MSC.137(76) section 5.2 criteria from the metrics of the IMO set, with L [m] and V [m/s]
-// at the scale of the output.
-json ImoCriteria(const json& metrics, double L, double V) {
-  const double LV = L / V;
-  json imo;
-  auto check = [&](const std::string& name, double value, double limit) {
-    imo[name] = {{"value", value}, {"limit", limit}, {"pass", value <= limit}};
-  };
-  for (const std::string side_name : {"starboard", "port"}) {
-    const auto& tc = metrics["turning_circle_" + side_name];
-    check("advance_" + side_name + "_per_length", tc["advance_m"].get<double>() / L, 4.5);
-    check("tactical_diameter_" + side_name + "_per_length", tc["tactical_diameter_m"].get<double>() / L, 5.0);
-    const auto& z10 = metrics["zigzag_10_10_" + side_name];
-    check("initial_turning_distance_" + side_name + "_per_length", z10["initial_turning_distance_m"].get<double>() / L, 2.5);
-    check("first_overshoot_10_10_" + side_name + "_deg", z10["overshoot_1_deg"].get<double>(),
-          LV < 10.0 ? 10.0 : LV < 30.0 ? 5.0 + 0.5 * LV : 20.0);
-    check("second_overshoot_10_10_" + side_name + "_deg", z10["overshoot_2_deg"].get<double>(),
-          LV < 10.0 ? 25.0 : LV < 30.0 ? 17.5 + 0.75 * LV : 40.0);
-    check("first_overshoot_20_20_" + side_name + "_deg", metrics["zigzag_20_20_" + side_name]["overshoot_1_deg"].get<double>(), 25.0);
-  }
-  bool all = true;
-  for (auto& [k, v] : imo.items()) all = all && v["pass"].get<bool>();
-  imo["all_pass"] = all;
-  imo["L_over_V_s"] = LV;
-  return imo;
+json ImoJson(const ImoAssessment& imo) {
+  json j;
+  for (const auto& c : imo.criteria) j[c.name] = {{"value", c.value}, {"limit", c.limit}, {"pass", c.pass}, {"clause", c.clause}};
+  j["all_pass"] = imo.all_pass;
+  j["L_over_V_s"] = imo.length_over_speed;
+  return j;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    std::string vessel_path, manoeuvre_file, manoeuvre, output_dir, side_text, method, sweep;
+    std::string vessel_path, manoeuvre_file, manoeuvre, output_dir, side_text, method, sweep, approach;
     bool has_full_length = false;
     double disturb_v = 0.0, disturb_r_degps = 0.0, disturb_phi_deg = 0.0, disturb_theta_deg = 0.0;
     double speed_kn = 0.0, speed_mps = 0.0, rudder_deg = 0.0, heading_deg = 0.0, full_length = 0.0, rho_full = 1025.0;
     po::options_description opts(
         "planing-simulate: 6-DOF manoeuvring simulation of a vessel file.\n"
         "Units: speeds in knots (--speed-kn) or m/s (--speed-mps), angles in degrees; positive\n"
-        "rudder turns to starboard. With --full-scale-length-m the craft in the vessel file is\n"
+        "rudder turns to starboard; commanded angles are relative to the neutral rudder of the\n"
+        "trimmed straight approach. With --full-scale-length-m the craft in the vessel file is\n"
         "taken as a model, the speed given is the full-scale one, and every output is Froude-\n"
         "scaled to full scale.\n\nOptions");
     opts.add_options()
@@ -224,10 +268,14 @@ int main(int argc, char** argv) {
          "(turning circles to both sides, 10/10 and 20/20 zig-zags, stability, IMO MSC.137(76) criteria)")
         ("speed-kn", po::value(&speed_kn), "approach speed [kn]")
         ("speed-mps", po::value(&speed_mps), "approach speed [m/s] (default: the vessel's service speed)")
-        ("rudder-deg", po::value(&rudder_deg)->default_value(35.0), "rudder or nozzle angle [deg] (turning, zig-zag, largest spiral angle)")
+        ("rudder-deg", po::value(&rudder_deg)->default_value(35.0), "rudder or nozzle angle [deg] from the neutral rudder of the approach (turning, zig-zag, pull-out; "
+         "for spirals the largest absolute angle)")
         ("heading-deg", po::value(&heading_deg)->default_value(0.0), "zig-zag switching heading [deg] (default: the rudder angle)")
         ("side", po::value(&side_text)->default_value("starboard"), "first rudder side: starboard | port")
         ("method", po::value(&method)->default_value("adaptive"), "integrator: adaptive (Dormand-Prince 5(4)) | rk4")
+        ("approach", po::value(&approach)->default_value("trimmed"),
+         "trimmed (straight running solved: rudder at its neutral angle, commanded angles relative to it) | "
+         "zero-rudder (settle with the rudder at zero, absolute commands)")
         ("full-scale-length-m", po::value(&full_length), "Froude-scale the outputs to this ship length [m]")
         ("full-scale-rho-kgpm3", po::value(&rho_full)->default_value(1025.0), "full-scale water density [kg/m^3]")
         ("disturb-v-mps", po::value(&disturb_v), "disturbance: added sway velocity [m/s]")
@@ -259,6 +307,7 @@ int main(int argc, char** argv) {
       take("heading-deg", heading_deg, f.heading_deg);
       take("side", side_text, f.side);
       take("method", method, f.method);
+      take("approach", approach, f.approach);
       take("full-scale-rho-kgpm3", rho_full, f.full_scale_rho);
       take("disturb-v-mps", disturb_v, f.disturb_v);
       take("disturb-r-degps", disturb_r_degps, f.disturb_r_degps);
@@ -297,6 +346,8 @@ int main(int argc, char** argv) {
     SimulationOptions options;
     if (method == "rk4") options.method = SimulationOptions::Method::kFixedStepRk4;
     else if (method != "adaptive") throw InputError("--method: expected adaptive or rk4, got '" + method + "'");
+    if (approach == "zero-rudder") options.approach = SimulationOptions::Approach::kZeroRudder;
+    else if (approach != "trimmed") throw InputError("--approach: expected trimmed or zero-rudder, got '" + approach + "'");
     const double L = vessel.particulars.length;
     double rudder = DegToRad(rudder_deg);
     const double heading = DegToRad(heading_deg > 0.0 ? heading_deg : rudder_deg);
@@ -308,15 +359,19 @@ int main(int argc, char** argv) {
     auto run_manoeuvre = [&](const Vessel& craft, json& metrics, const char* prefix) {
       const bool files = prefix != nullptr;
       auto name_of = [&](const std::string& n) { return std::string(files ? prefix : "") + n; };
-      auto turning = [&](int s, const std::string& name) {
-        std::fprintf(stderr, "planing-simulate: %s: turning circle, rudder %+.1f deg\n", name.c_str(), s * rudder_deg);
-        const auto r = SimulateTurningCircle(craft, {speed, s * rudder, 0.0}, options);
+      // `turn_rudder` [rad] from the neutral rudder, signed by the side.
+      auto turning = [&](double turn_rudder, const std::string& name) {
+        std::fprintf(stderr, "planing-simulate: %s: turning circle, rudder %+.1f deg from neutral\n", name.c_str(), RadToDeg(turn_rudder));
+        const auto r = SimulateTurningCircle(craft, {speed, turn_rudder, 0.0}, options);
         if (files) {
+          char title[160];
+          std::snprintf(title, sizeof title, "%s: turning circle, rudder %+.1f deg from neutral", craft.name.c_str(), RadToDeg(turn_rudder));
           WriteTimeSeries(out(name_of(name) + ".csv"), r.record, scale);
-          WriteFileAtomically(out(name_of(name) + "_track.svg"), TrackSvg(craft.name + ": turning circle, rudder " + std::to_string(static_cast<int>(s * rudder_deg)) + " deg", r.record, scale, &r.metrics));
+          WriteFileAtomically(out(name_of(name) + "_track.svg"), TrackSvg(title, r.record, scale, &r.metrics));
           WriteFileAtomically(out(name_of(name) + "_time.svg"), TimeHistorySvg(craft.name + ": heel and speed in the turn", r.record, scale, false));
         }
-        metrics[name] = TurningJson(r.metrics, scale, L);
+        metrics[name] = TurningJson(r.metrics, r.record.approach, scale, craft);
+        return r.metrics;
       };
       auto zigzag = [&](double angle, double check, int s, const std::string& name) {
         std::fprintf(stderr, "planing-simulate: %s: zig-zag %.0f/%.0f, first to %s\n", name.c_str(), RadToDeg(angle), RadToDeg(check), s > 0 ? "starboard" : "port");
@@ -327,7 +382,8 @@ int main(int argc, char** argv) {
           WriteFileAtomically(out(name_of(name) + "_time.svg"), TimeHistorySvg(craft.name + ": " + name, r.record, scale, true));
           WriteFileAtomically(out(name_of(name) + "_track.svg"), TrackSvg(craft.name + ": " + name + " track", r.record, scale, nullptr));
         }
-        metrics[name] = ZigZagJson(r.metrics, scale, L);
+        metrics[name] = ZigZagJson(r.metrics, r.record.approach, scale, L);
+        return r.metrics;
       };
       // A spiral's table and its rate-of-turn-against-rudder plot.
       auto write_spiral = [&](const std::string& file, const std::string& what, const std::string& y_label,
@@ -343,14 +399,30 @@ int main(int argc, char** argv) {
       };
       auto stability = [&]() {
         const auto st = AnalyseStraightLineStability(craft, speed);
+        // Froude scaling of the linearisation: rates and eigenvalues as 1/time; C as the
+        // product force / speed times moment times time (Y_v N_r).
+        const double rate = scale.froude ? 1.0 / std::sqrt(scale.froude->scale()) : 1.0;
+        const double c_scale = scale.Force(1.0) * scale.Moment(1.0) * scale.Time(1.0) / scale.Speed(1.0);
         json j;
-        j["largest_real_part_per_s"] = st.largest_real_part / (scale.froude ? std::sqrt(scale.froude->scale()) : 1.0);
-        j["sway_yaw_criterion_C"] = st.criterion;
+        j["about"] = "trimmed straight running at the approach speed (neutral rudder, drift, heel and trim of the approach)";
+        j["neutral_rudder_deg"] = RadToDeg(st.about.neutral_delta);
+        j["drift_deg"] = RadToDeg(st.about.drift);
+        j["speed_mps"] = scale.Speed(st.about.speed);
+        j["largest_real_part_per_s"] = st.largest_real_part * rate;
+        json eigenvalues = json::array();
+        for (std::size_t k = 0; k < st.eigenvalue_real.size(); ++k) {
+          eigenvalues.push_back({{"real_per_s", st.eigenvalue_real[k] * rate}, {"imag_per_s", st.eigenvalue_imag[k] * rate}});
+        }
+        j["eigenvalues"] = eigenvalues;
+        j["sway_yaw_criterion_C_N2s2"] = st.criterion * c_scale;
+        j["sway_yaw_criterion_C_prime"] = st.criterion_prime;
+        j["nomoto_gain_K_per_s"] = st.nomoto_gain * rate;
+        j["nomoto_time_constant_T_s"] = scale.Time(st.nomoto_time_constant);
         j["straight_line_stable"] = st.stable;
         metrics["straight_line_stability"] = j;
       };
       if (manoeuvre == "turning") {
-        turning(side, "turning_circle");
+        turning(side * rudder, "turning_circle");
       } else if (manoeuvre == "zigzag") {
         zigzag(rudder, heading, side, "zigzag");
       } else if (manoeuvre == "spiral") {
@@ -431,21 +503,21 @@ int main(int argc, char** argv) {
       } else if (manoeuvre == "stability") {
         stability();
       } else if (manoeuvre == "imo") {
-        // IMO MSC.137(76): turning circles at 35 deg or the maximum rudder angle if smaller.
-        const double imo_rudder = std::min(DegToRad(35.0), craft.steering.max_angle);
-        const double saved_rudder = rudder, saved_rudder_deg = rudder_deg;
-        rudder = imo_rudder;
-        rudder_deg = RadToDeg(imo_rudder);
-        turning(1, "turning_circle_starboard");
-        turning(-1, "turning_circle_port");
-        rudder = saved_rudder;
-        rudder_deg = saved_rudder_deg;
-        zigzag(DegToRad(10.0), DegToRad(10.0), 1, "zigzag_10_10_starboard");
-        zigzag(DegToRad(10.0), DegToRad(10.0), -1, "zigzag_10_10_port");
-        zigzag(DegToRad(20.0), DegToRad(20.0), 1, "zigzag_20_20_starboard");
-        zigzag(DegToRad(20.0), DegToRad(20.0), -1, "zigzag_20_20_port");
+        // IMO MSC.137(76): turning circles at 35 deg or the largest rudder angle if smaller,
+        // from the neutral rudder: to each side, the gear's stop limits the command.
+        const double neutral = SolveApproach(craft, speed, options).neutral_delta;
+        ImoManoeuvreSet set;
+        set.turning_starboard = turning(std::min(DegToRad(35.0), craft.steering.max_angle - neutral), "turning_circle_starboard");
+        set.turning_port = turning(-std::min(DegToRad(35.0), craft.steering.max_angle + neutral), "turning_circle_port");
+        set.zigzag_10_starboard = zigzag(DegToRad(10.0), DegToRad(10.0), 1, "zigzag_10_10_starboard");
+        set.zigzag_10_port = zigzag(DegToRad(10.0), DegToRad(10.0), -1, "zigzag_10_10_port");
+        set.zigzag_20_starboard = zigzag(DegToRad(20.0), DegToRad(20.0), 1, "zigzag_20_20_starboard");
+        set.zigzag_20_port = zigzag(DegToRad(20.0), DegToRad(20.0), -1, "zigzag_20_20_port");
         stability();
-        metrics["imo_msc137_76"] = ImoCriteria(metrics, scale.Length(L), scale.Speed(speed));
+        // L/V of the ship (full scale when scaled), V the speed the manoeuvres started from.
+        const double approach_speed = set.turning_starboard.approach_speed_mps;
+        metrics["imo_msc137_76"] = ImoJson(AssessImoMsc137(set, craft.particulars.length,
+                                                           scale.Length(craft.particulars.length) / scale.Speed(approach_speed)));
       } else {
         throw InputError("--manoeuvre: expected turning, zigzag, spiral, reverse-spiral, pullout, disturbance, stability or imo, got '" + manoeuvre + "'");
       }
@@ -456,7 +528,13 @@ int main(int argc, char** argv) {
     metrics["vessel_file"] = vessel_path;
     metrics["manoeuvre"] = manoeuvre;
     metrics["scale"] = scale.froude ? "full (Froude-scaled from the model)" : "as in the vessel file";
-    metrics["approach_speed_kn"] = MetresPerSecondToKnots(scale.Speed(speed));
+    metrics["sign_convention"] = kSignConvention;
+    metrics["requested_speed_kn"] = MetresPerSecondToKnots(scale.Speed(speed));
+    // The speed every manoeuvre started from (the trimmed approach imposes the requested one
+    // unless the vessel's propulsion is fixed; the zero-rudder approach settles to its own).
+    const ApproachState approach_state = SolveApproach(vessel, speed, options);
+    metrics["approach_speed_kn"] = MetresPerSecondToKnots(scale.Speed(approach_state.speed));
+    metrics["approach"] = ApproachJson(approach_state, scale);
     if (sweep.empty()) {
       run_manoeuvre(vessel, metrics, "");
     } else {

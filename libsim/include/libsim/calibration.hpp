@@ -32,7 +32,7 @@ struct CalibrationTarget {
 struct CalibrationManoeuvre {
   std::string kind = "turning";  ///< turning | zigzag
   double speed = 0.0;            ///< [m/s] full scale
-  double rudder = 0.0;           ///< [rad], sign = side
+  double rudder = 0.0;           ///< [rad] from the neutral rudder, sign = side
   double heading = 0.0;          ///< zig-zag switching heading [rad]
   double scale = 1.0;            ///< Froude scale lambda = L_full / L_vessel_file
 };

@@ -8,6 +8,8 @@
 //   heading_deg: 10               # zig-zag switching heading, > 0 (default: the rudder angle)
 //   side: starboard               # first rudder side: starboard | port
 //   method: adaptive              # adaptive | rk4
+//   approach: trimmed             # trimmed (straight running solved, rudder at its neutral
+//                                 # angle, commands relative to it) | zero-rudder
 //   full_scale_length_m: 320      # Froude-scale the outputs (the vessel file is a model)
 //   full_scale_rho_kgpm3: 1025
 //   disturbance: {v_mps: 0, r_degps: 0.5, phi_deg: 0, theta_deg: 0}
@@ -29,6 +31,7 @@ struct ManoeuvreFile {
   std::optional<double> heading_deg;
   std::optional<std::string> side;
   std::optional<std::string> method;
+  std::optional<std::string> approach;      ///< "trimmed" or "zero-rudder"
   std::optional<double> full_scale_length;  ///< [m]
   std::optional<double> full_scale_rho;     ///< [kg/m^3]
   std::optional<double> disturb_v;          ///< [m/s]

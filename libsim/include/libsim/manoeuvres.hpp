@@ -3,14 +3,31 @@
 // rate-limited steering gear. The rudder angle between events is known in closed form
 // (it moves at the gear's maximum rate towards its command, then holds), so every instant
 // at which it reaches its command is an integration breakpoint, and every heading switch is
-// an event located on the integrator's dense output. Metrics come from track_metrics, the
-// same code that analyses measured trials.
+// an event located on the integrator's dense output; so are the heading extrema of a
+// zig-zag (zero crossings of the heading rate). Metrics come from track_metrics, the same
+// code that analyses measured trials.
+//
+// The approach. By default every manoeuvre starts from straight steady running at the
+// approach speed solved as an equilibrium (equilibrium.hpp): the rudder or nozzle at its
+// neutral angle, propulsion, drift, heel, trim and sinkage trimmed, as a trial starts from
+// a steady straight course. The neutral angle is reported (ApproachState) and every
+// commanded angle of a turning circle, zig-zag or pull-out is relative to it: a 35 deg turn
+// puts the rudder to neutral + 35 deg, a pull-out returns it to neutral. Spirals map the
+// absolute rudder angle (their r(delta) curve shows the neutral angle where r = 0).
+// SimulationOptions::approach = kZeroRudder keeps the earlier start: a settling run with the
+// rudder at zero and absolute commands, in which a craft with a built-in asymmetry is
+// already turning slowly at the execute.
+//
+// Sign convention: rudder and nozzle angles > 0 turn the craft to starboard (r > 0), heading
+// changes > 0 are to starboard (conventions.hpp).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "libsim/dynamics.hpp"
+#include "libsim/equilibrium.hpp"
 #include "libsim/track_metrics.hpp"
 
 namespace libsim {
@@ -18,6 +35,12 @@ namespace libsim {
 struct SimulationOptions {
   enum class Method { kAdaptive, kFixedStepRk4 };
   Method method = Method::kAdaptive;
+  /// How the craft is brought to the execute (see the top of this file).
+  enum class Approach {
+    kTrimmed,     ///< straight steady running solved as an equilibrium; commands relative to the neutral angle
+    kZeroRudder,  ///< rudder at zero for settle_time, commands absolute (the earlier behaviour)
+  };
+  Approach approach = Approach::kTrimmed;
   /// Dormand-Prince 5(4) error control: per component, |error| <= atol + rtol |x|.
   double relative_tolerance = 1e-7;
   double absolute_tolerance = 1e-9;
@@ -25,13 +48,33 @@ struct SimulationOptions {
   double rk4_step = 0.0;
   /// Sampling of the recorded time series [s]; 0 means L / U / 20.
   double output_interval = 0.0;
-  /// Straight run before the execute that settles sinkage and trim [s]; 0 means 20 L / U.
+  /// kZeroRudder: straight run before the execute that settles sinkage and trim [s]; 0 means
+  /// 20 L / U. kTrimmed uses it only when the equilibrium cannot be found from the design
+  /// attitude, to settle first and solve again from there.
   double settle_time = 0.0;
   /// Recorded straight approach before the execute [s]; 0 means 2 L / U.
   double approach_record_time = 0.0;
   /// Upper bound on a manoeuvre's duration [s]; 0 means 400 L / U.
   double max_time = 0.0;
   bool IsValid(std::string* error) const;
+};
+
+/// The state a manoeuvre started from, at the execute.
+struct ApproachState {
+  SimulationOptions::Approach method = SimulationOptions::Approach::kTrimmed;
+  double speed = 0.0;          ///< |(u, v, w)| at the execute [m/s]
+  double neutral_delta = 0.0;  ///< rudder or nozzle angle held on the approach [rad]; commands are relative to it
+  double drift = 0.0;          ///< beta at the execute [rad]
+  double heel = 0.0;           ///< phi [rad]
+  double trim = 0.0;           ///< theta [rad]
+  double sinkage = 0.0;        ///< z [m]
+  double heading_rate = 0.0;   ///< psi_dot at the execute [rad/s]: zero when trimmed
+  PropulsionSetPoint propulsion;
+  /// Trimmed: whether the speed was imposed (free propulsion) or follows from fixed rates.
+  bool speed_imposed = true;
+  /// Trimmed: false for a craft with nothing to balance its resistance, started at the speed
+  /// as if towed (StraightRunning::surge_balanced); it decelerates from there.
+  bool surge_balanced = true;
 };
 
 /// Recorded time series of a run.
@@ -42,19 +85,25 @@ struct SimulationRecord {
   std::vector<double> delta_command; ///< commanded angle [rad]
   std::vector<ForceBreakdown> forces;
   double execute_time = 0.0;         ///< [s]
+  ApproachState approach;
+  /// Instants [s] of the heading extrema located on the dense output (zig-zags); each is
+  /// also a sample of the record.
+  std::vector<double> heading_extremum_times;
   long rhs_evaluations = 0;
-  Track ToTrack() const;
+  /// The track of the record; heel, trim and sinkage are left empty for a vessel whose roll,
+  /// pitch or heave is frozen (they are not modelled there), as is w with heave frozen.
+  Track ToTrack(const std::array<bool, 6>& active_dofs = {true, true, true, true, true, true}) const;
 };
 
 struct TurningCircleSpec {
   double approach_speed = 0.0;   ///< [m/s]
-  double rudder = 0.0;           ///< [rad], > 0 to starboard
+  double rudder = 0.0;           ///< [rad] from the neutral angle, > 0 to starboard
   double heading_change = 0.0;   ///< stop after this heading change [rad]; 0 means 540 deg
 };
 
 struct ZigZagSpec {
   double approach_speed = 0.0;   ///< [m/s]
-  double rudder = 0.0;           ///< |delta| [rad], > 0
+  double rudder = 0.0;           ///< |delta - neutral| [rad], > 0
   double heading = 0.0;          ///< switching heading deviation [rad], > 0
   int first_side = 1;            ///< +1: first rudder to starboard; -1: to port
   int switches = 5;              ///< rudder reversals before the run stops (>= 3)
@@ -76,12 +125,22 @@ struct SpiralPoint {
   bool steady = false;  ///< false if the step ended on its time limit
 };
 
-struct TurningCircleResult { SimulationRecord record; TurningCircleMetrics metrics; };
+struct TurningCircleResult {
+  SimulationRecord record;
+  /// From the track, with the steady turn replaced by the equilibrium of the dynamics at the
+  /// held rudder (SolveSteadyTurn from the last sample), checked against the last sample:
+  /// steady_state_reached when speed and rate of turn there are within 1 % of it
+  /// (steady_deviation holds the largest relative difference). If no equilibrium is found the
+  /// track's values stay (steady_method says which) and steady_note says why.
+  TurningCircleMetrics metrics;
+  std::optional<SteadyTurn> steady_turn;  ///< the equilibrium, when solved
+};
 struct ZigZagResult { SimulationRecord record; ZigZagMetrics metrics; };
 struct SpiralResult { std::vector<SpiralPoint> points; long rhs_evaluations = 0; };
 
 /// Turning circle; see TurningCircleSpec. Throws InputError for a rudder beyond the gear's
-/// limit or a non-positive speed, NumericalError when the run diverges.
+/// limit (the neutral angle plus the command) or a non-positive speed, NumericalError when
+/// the run diverges.
 TurningCircleResult SimulateTurningCircle(const Vessel& vessel, const TurningCircleSpec& spec,
                                           const SimulationOptions& options = {});
 ZigZagResult SimulateZigZag(const Vessel& vessel, const ZigZagSpec& spec,
@@ -124,8 +183,8 @@ struct InstabilityLoop {
 };
 InstabilityLoop AnalyseInstabilityLoop(const ReverseSpiralResult& spiral);
 
-/// Pull-out: a turn with `rudder` until `heading_change`, then rudder to zero for
-/// `duration_lengths` L/U. A stable craft's rate of turn decays to zero; an unstable one's
+/// Pull-out: a turn with `rudder` (from the neutral angle) until `heading_change`, then the
+/// rudder back to the neutral angle for `duration_lengths` L/U. A stable craft's rate of turn decays to zero; an unstable one's
 /// settles at a residual rate (the loop height).
 struct PullOutSpec {
   double approach_speed = 0.0;
@@ -142,8 +201,8 @@ struct PullOutMetrics {
 struct PullOutResult { SimulationRecord record; PullOutMetrics metrics; };
 PullOutResult SimulatePullOut(const Vessel& vessel, const PullOutSpec& spec, const SimulationOptions& options = {});
 
-/// Initial-disturbance test: straight running at the approach speed with rudder zero, then
-/// the state is disturbed (sway and yaw velocity, heel, trim) and the craft runs free.
+/// Initial-disturbance test: straight running at the approach speed with the rudder held at
+/// the neutral angle (zero for kZeroRudder), then the state is disturbed (sway and yaw velocity, heel, trim) and the craft runs free.
 struct DisturbanceSpec {
   double approach_speed = 0.0;
   double sway_velocity = 0.0;           ///< added v [m/s]
@@ -163,16 +222,39 @@ struct DisturbanceMetrics {
 struct DisturbanceResult { SimulationRecord record; DisturbanceMetrics metrics; };
 DisturbanceResult SimulateDisturbance(const Vessel& vessel, const DisturbanceSpec& spec, const SimulationOptions& options = {});
 
-/// Linearised straight-line stability at `speed`: eigenvalues of the Jacobian of the
-/// motion equations in (z, phi, theta, u, v, w, p, q, r) about straight running, and the
-/// sway-yaw stability criterion C = Y_v (N_r - m x_G u) - N_v (Y_r - m u) (> 0: stable)
-/// from the same Jacobian of the forces.
+/// Linearised straight-line stability at `speed`, about the trimmed straight running state
+/// (SolveStraightRunning: the neutral rudder, drift, heel and trim of the craft), which is an
+/// equilibrium, so the linearisation is that of the craft going straight:
+///  * eigenvalues of the Jacobian of the motion equations in (z, phi, theta, u, v, w, p, q,
+///    r) (frozen degrees of freedom left out; x, y, psi are neutral);
+///  * the sway-yaw criterion C = Y_v (N_r - m x_G u) - N_v (Y_r - m u) (> 0: stable) from the
+///    force derivatives there, in N^2 s^2 (Y_v [N s/m] times N_r [N m s]), and its
+///    non-dimensional form C' = C / ((0.5 rho L^2 U) (0.5 rho L^4 U)), i.e.
+///    Y'_v (N'_r - m' x'_G) - N'_v (Y'_r - m') of the prime system;
+///  * the first-order Nomoto model of the yaw response to the rudder from the same Jacobian:
+///    for the transfer function G(s) = c (s I - A)^-1 b of the linearised system (input delta,
+///    output r), K = G(0) = -c A^-1 b and T = -G'(0) / G(0) = -(c A^-2 b) / (c A^-1 b); for
+///    the two-state sway-yaw model G = K (1 + T3 s) / ((1 + T1 s)(1 + T2 s)) this is
+///    T = T1 + T2 - T3 (Nomoto et al. 1957; Fossen 2011, section 7.1). Both are negative for
+///    a straight-line unstable craft.
 struct StraightLineStability {
   std::vector<double> eigenvalue_real, eigenvalue_imag;  ///< [1/s]
   double largest_real_part = 0.0;                        ///< [1/s], > 0: unstable
-  double criterion = 0.0;                                ///< C [N^2 s^2/... SI], > 0: stable
+  double criterion = 0.0;                                ///< C [N^2 s^2], > 0: stable
+  double criterion_prime = 0.0;                          ///< C' [-], > 0: stable
+  double nomoto_gain = 0.0;                              ///< K [1/s] ((rad/s) per rad)
+  double nomoto_time_constant = 0.0;                     ///< T [s]
   bool stable = false;
+  StraightRunning about;                                 ///< the state linearised about
 };
 StraightLineStability AnalyseStraightLineStability(const Vessel& vessel, double speed);
+
+/// The approach a manoeuvre at `speed` would start from (the same code as the manoeuvres),
+/// without running one: the neutral angle, speed, drift, heel, trim and propulsion.
+ApproachState SolveApproach(const Vessel& vessel, double speed, const SimulationOptions& options = {});
+
+/// Why `vessel` cannot produce the metric `name` of metrics.json (heel with roll frozen, trim
+/// with pitch frozen, sinkage with heave frozen), or an empty string when it can.
+std::string NotModelledReason(const Vessel& vessel, const std::string& name);
 
 }  // namespace libsim
