@@ -147,6 +147,19 @@ TEST(Manoeuvres, Kvlcc2SteadyTurnEquilibriumIsTheEndOfA1440DegRun) {
   EXPECT_GT(sum / n / eq.speed - 1.0, 1e-3);
 }
 
+TEST(Manoeuvres, ARunTooShortForItsSteadyTurnSaysSo) {
+  // Stopped at 180 deg of heading change the KVLCC2 is still far from its steady turn (it
+  // loses most of its speed over the first 360 deg): the equilibrium is still the steady
+  // turn, but the metrics say the run did not reach it.
+  const Vessel v = Kvlcc2();
+  const auto run = SimulateTurningCircle(v, {v.particulars.service_speed, DegToRad(35.0), DegToRad(180.0)});
+  EXPECT_EQ(run.metrics.steady_method, SteadyTurnMethod::kEquilibrium);
+  EXPECT_FALSE(run.metrics.steady_state_reached);
+  ASSERT_TRUE(run.metrics.steady_deviation.has_value());
+  EXPECT_GT(*run.metrics.steady_deviation, 0.01);
+  EXPECT_THAT(run.metrics.steady_note, testing::HasSubstr("the run has not reached its steady turn"));
+}
+
 TEST(Manoeuvres, UnstableKvlcc2PullOutResidualEqualsTheReverseSpiralLoop) {
   // Two routes to the residual rate of turn at zero rudder of a straight-line-unstable ship:
   // the pull-out settles on it, the reverse spiral's r(delta) curve crosses delta = 0 there.
