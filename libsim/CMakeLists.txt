@@ -26,16 +26,22 @@ add_library(libsim STATIC
   src/strip/strip_model.cpp
   src/strip/calm_water.cpp
   src/strip/added_mass_estimate.cpp
+  src/uncertainty/manoeuvre_set.cpp
+  src/uncertainty/parameter_distribution.cpp
+  src/uncertainty/propagation.cpp
+  src/uncertainty/shard_io.cpp
+  src/uncertainty/uncertainty_report.cpp
 )
 add_library(PlaningKit::libsim ALIAS libsim)
 find_package(ZLIB REQUIRED GLOBAL)
+find_package(Threads REQUIRED)
 set_target_properties(libsim PROPERTIES OUTPUT_NAME sim EXPORT_NAME libsim
                                         POSITION_INDEPENDENT_CODE ON)
 target_include_directories(libsim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(libsim PUBLIC cxx_std_20)
-target_link_libraries(libsim PUBLIC Eigen3::Eigen yaml-cpp PRIVATE NLopt::nlopt_cxx nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(libsim PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE NLopt::nlopt_cxx nlohmann_json::nlohmann_json ZLIB::ZLIB)
 planing_configure_target(libsim)
 
 install(TARGETS libsim EXPORT PlaningKitTargets

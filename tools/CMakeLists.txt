@@ -1,5 +1,5 @@
 # Command-line programs; each is a thin wrapper over the libraries.
-add_executable(planing-simulate simulate/main.cpp)
+add_executable(planing-simulate simulate/main.cpp simulate/uncertainty_cli.cpp)
 target_link_libraries(planing-simulate PRIVATE libsim Boost::program_options nlohmann_json::nlohmann_json)
 planing_configure_target(planing-simulate)
 install(TARGETS planing-simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -18,3 +18,8 @@ add_executable(planing-compare compare/main.cpp)
 target_link_libraries(planing-compare PRIVATE libsim Boost::program_options nlohmann_json::nlohmann_json)
 planing_configure_target(planing-compare)
 install(TARGETS planing-compare RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(planing-merge merge/main.cpp)
+target_link_libraries(planing-merge PRIVATE libsim Boost::program_options)
+planing_configure_target(planing-merge)
+install(TARGETS planing-merge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,7 +20,9 @@
 #include "libsim/svg_plot.hpp"
 #include "libsim/table_io.hpp"
 #include "libsim/vessel_io.hpp"
+#include "libsim/uncertainty/manoeuvre_set.hpp"
 #include "libsim/vessel_parameters.hpp"
+#include "uncertainty_cli.hpp"
 
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -285,6 +287,8 @@ int main(int argc, char** argv) {
         ("sweep", po::value(&sweep), "NAME=v1,v2,...: rerun the manoeuvre for each value of a vessel parameter "
          "(damping.kappa_roll, hull.Nr, hull.Yv.scale, steering.max_rate_deg_per_s, ...) and write sweep.csv")
         ("output", po::value(&output_dir)->default_value("output/simulate"), "output folder (created if missing)");
+    planing_simulate::MonteCarloFlags monte_carlo;
+    planing_simulate::AddMonteCarloOptions(&opts, &monte_carlo);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, opts), vm);
     po::notify(vm);
@@ -351,6 +355,15 @@ int main(int argc, char** argv) {
     const double L = vessel.particulars.length;
     double rudder = DegToRad(rudder_deg);
     const double heading = DegToRad(heading_deg > 0.0 ? heading_deg : rudder_deg);
+    if (planing_simulate::MonteCarloRequested(vm, monte_carlo)) {
+      ManoeuvreRequest request{manoeuvre, speed, rudder, heading, side, 5, 0.0, 0.0, 0.0, 0.0, options, scale.froude};
+      request.disturb_v = scale.froude ? scale.froude->SpeedToModel(disturb_v) : disturb_v;
+      request.disturb_r = DegToRad(scale.froude ? scale.froude->AngularRateToModel(disturb_r_degps) : disturb_r_degps);
+      request.disturb_phi = DegToRad(disturb_phi_deg);
+      request.disturb_theta = DegToRad(disturb_theta_deg);
+      planing_simulate::RunMonteCarlo(monte_carlo, vessel, vessel_path, request, output_dir);
+      return 0;
+    }
     std::filesystem::create_directories(output_dir);
     auto out = [&](const std::string& name) { return (std::filesystem::path(output_dir) / name).string(); };
 

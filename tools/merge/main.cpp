@@ -1,0 +1,61 @@
+// planing-merge: joins the shard folders of a Monte Carlo study (planing-simulate --shard K/N)
+// and writes the study's report, byte for byte what a run in one process writes.
+// Parsing, calling libsim and reporting only.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "libsim/errors.hpp"
+#include "libsim/table_io.hpp"
+#include "libsim/uncertainty/propagation.hpp"
+
+namespace po = boost::program_options;
+
+int main(int argc, char** argv) {
+  try {
+    std::vector<std::string> shards;
+    std::string output;
+    po::options_description opts(
+        "planing-merge SHARD_DIR... --output DIR: joins the shards of a Monte Carlo study of\n"
+        "planing-simulate (--monte-carlo N --shard K/N, one folder per shard, in any order) and\n"
+        "writes distribution.json, sensitivity.json, samples.csv, uncertainty.md and the band\n"
+        "plots, equal byte for byte to the outputs of the same study run in one process. Shards of\n"
+        "different studies, a missing shard or a shard given twice are refused.\n\nOptions");
+    opts.add_options()("help,h", "this text")("output", po::value(&output), "folder of the merged report (created if missing)");
+    po::options_description hidden;
+    hidden.add_options()("shard-dir", po::value(&shards)->composing(), "shard folders");
+    po::positional_options_description positional;
+    positional.add("shard-dir", -1);
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help") || argc == 1) {
+      std::cout << opts << "\nExit codes: 0 done, 2 bad input, 4 internal error.\n";
+      return 0;
+    }
+    if (shards.empty()) throw libsim::InputError("expected one or more shard folders, got none (see --help)");
+    if (output.empty()) throw libsim::InputError("--output: expected the folder of the merged report, got none");
+    std::vector<libsim::StudyResults> parts;
+    for (const auto& dir : shards) parts.push_back(libsim::ReadShard(dir));
+    const libsim::StudyResults merged = libsim::MergeShards(parts, shards);
+    const auto files = libsim::StudyReportFiles(merged);
+    std::filesystem::create_directories(output);
+    for (const auto& f : files) libsim::WriteFileAtomically((std::filesystem::path(output) / f.name).string(), f.content);
+    std::fprintf(stderr, "planing-merge: merged %zu shards (%ld samples); wrote %s\n", shards.size(), merged.samples, output.c_str());
+    return 0;
+  } catch (const libsim::InputError& e) {
+    std::fprintf(stderr, "planing-merge: input error: %s\n", e.what());
+    return 2;
+  } catch (const po::error& e) {
+    std::fprintf(stderr, "planing-merge: input error: %s (see --help)\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "planing-merge: internal error: %s\n", e.what());
+    return 4;
+  }
+}
