@@ -4,9 +4,9 @@ target_link_libraries(bench_harmonic_analysis PRIVATE libfit benchmark::benchmar
 planing_configure_target(bench_harmonic_analysis)
 
 # libsim: right-hand-side cost of the 6-DOF model, wall time of the IMO manoeuvre set, and the
-# cost of one evaluation of the planing strip model.
+# cost of one evaluation of the planing strip model, and of a Monte Carlo study.
 # The vessel files are read from the source tree.
-foreach(bench bench_dynamics bench_manoeuvres bench_strip)
+foreach(bench bench_dynamics bench_manoeuvres bench_strip bench_uncertainty)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE libsim benchmark::benchmark)
   target_compile_definitions(${bench} PRIVATE PLANING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

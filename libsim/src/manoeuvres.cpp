@@ -170,7 +170,7 @@ class Runner {
       record_.state.pop_back();
       record_.delta.pop_back();
       record_.delta_command.pop_back();
-      record_.forces.pop_back();
+      if (!record_.forces.empty()) record_.forces.pop_back();
       Record(t_, x_);
     }
   }
@@ -214,7 +214,7 @@ class Runner {
     record_.state.push_back(s);
     record_.delta.push_back(delta);
     record_.delta_command.push_back(command_);
-    record_.forces.push_back(dynamics_.Forces(s, delta));
+    if (options_.record_forces) record_.forces.push_back(dynamics_.Forces(s, delta));
   }
 
   // Straight steady running solved as an equilibrium; from the design attitude first, and if

@@ -157,6 +157,7 @@ void RunMonteCarlo(const MonteCarloFlags& flags, const libsim::Vessel& vessel, c
   std::fprintf(stderr, "planing-simulate: Monte Carlo study of %s, %ld samples of %zu uncertain parameters%s\n",
                request.kind.c_str(), flags.samples, study.parameters.size(),
                flags.shard.empty() ? "" : (", shard " + flags.shard).c_str());
+  libsim::KeepFreedMemoryForReuse();
   const libsim::StudyResults results = libsim::RunUncertaintyStudy(study, options);
   const auto files = flags.shard.empty() ? libsim::StudyReportFiles(results) : libsim::ShardFiles(results);
   std::filesystem::create_directories(output_dir);

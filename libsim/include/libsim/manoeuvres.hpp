@@ -56,6 +56,10 @@ struct SimulationOptions {
   double approach_record_time = 0.0;
   /// Upper bound on a manoeuvre's duration [s]; 0 means 400 L / U.
   double max_time = 0.0;
+  /// Record each module's forces at every sample (SimulationRecord::forces). A caller that
+  /// needs only the track and its metrics (a Monte Carlo study) turns it off: evaluating the
+  /// forces again at every sample is about a quarter of a turning circle's cost.
+  bool record_forces = true;
   bool IsValid(std::string* error) const;
 };
 
@@ -83,7 +87,7 @@ struct SimulationRecord {
   std::vector<Vector12> state;       ///< eta and nu (see dynamics.hpp)
   std::vector<double> delta;         ///< actual rudder / nozzle angle [rad]
   std::vector<double> delta_command; ///< commanded angle [rad]
-  std::vector<ForceBreakdown> forces;
+  std::vector<ForceBreakdown> forces; ///< empty unless SimulationOptions::record_forces
   double execute_time = 0.0;         ///< [s]
   ApproachState approach;
   /// Instants [s] of the heading extrema located on the dense output (zig-zags); each is

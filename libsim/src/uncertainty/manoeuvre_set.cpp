@@ -101,7 +101,9 @@ ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest&
   const Scale s{request.full_scale};
   const double L = vessel.particulars.length;
   const double speed = request.speed;
-  const SimulationOptions& options = request.options;
+  // The study needs the tracks and the metrics, not the force of each module at each sample.
+  SimulationOptions options = request.options;
+  options.record_forces = false;
   ManoeuvreSetResult set;
 
   auto turning = [&](double rudder, const std::string& name) {

@@ -2,6 +2,10 @@
 // numbers laid out as the central run fixes them, and the worker threads.
 #include "libsim/uncertainty/propagation.hpp"
 
+#if __has_include(<malloc.h>)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -162,6 +166,13 @@ long ValueCount(const StudyResults& r) {
 }
 
 }  // namespace uncertainty_detail
+
+void KeepFreedMemoryForReuse() {
+#if defined(M_TRIM_THRESHOLD) && defined(M_MMAP_THRESHOLD)
+  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  mallopt(M_MMAP_THRESHOLD, 64 * 1024 * 1024);
+#endif
+}
 
 ShardSpec ParseShard(const std::string& text, const std::string& flag) {
   const std::size_t slash = text.find('/');

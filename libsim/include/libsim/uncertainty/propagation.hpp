@@ -214,6 +214,13 @@ StudyResults ReadShard(const std::string& folder);
 /// given twice.
 StudyResults MergeShards(const std::vector<StudyResults>& shards, const std::vector<std::string>& folders);
 
+/// Opt-in allocator setting for a process that runs studies: glibc hands the top of the heap
+/// back to the system whenever a run frees its record and faults it in again for the next
+/// run (a fifth of a turning circle's time in a study); this raises the trim and mmap
+/// thresholds to 256 MB and 64 MB so that freed records are reused. Process-wide and
+/// permanent, so the library never calls it itself; a no-op without glibc.
+void KeepFreedMemoryForReuse();
+
 /// Parses "K/N" (0 <= K < N). Throws InputError naming `flag`.
 ShardSpec ParseShard(const std::string& text, const std::string& flag);
 
