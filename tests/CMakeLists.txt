@@ -139,3 +139,7 @@ planing_add_test(test_strip_waves SOURCES libsim/strip/test_strip_waves.cpp LIBS
 planing_add_test(test_strip_model SOURCES libsim/strip/test_strip_model.cpp LIBS libsim)
 planing_add_test(test_strip_calm_water SOURCES libsim/strip/test_strip_calm_water.cpp LIBS libsim)
 planing_add_test(test_fridsma_calm_water SOURCES validation/test_fridsma_calm_water.cpp LIBS libsim LABEL validation)
+
+# The uncertainty engine (libsim/uncertainty): samples, the fit covariance, Monte Carlo against
+# first order, threads, shards, failures, IMO criteria.
+planing_add_test(test_uncertainty SOURCES libsim/test_uncertainty.cpp LIBS libsim GTest::gmock)
