@@ -143,3 +143,65 @@ planing_add_test(test_fridsma_calm_water SOURCES validation/test_fridsma_calm_wa
 # The uncertainty engine (libsim/uncertainty): samples, the fit covariance, Monte Carlo against
 # first order, threads, shards, failures, IMO criteria.
 planing_add_test(test_uncertainty SOURCES libsim/test_uncertainty.cpp LIBS libsim GTest::gmock)
+
+# The Monte Carlo mode of planing-simulate and planing-merge end to end.
+set(mc_out ${CMAKE_CURRENT_BINARY_DIR}/cli_montecarlo)
+set(mc_linear --vessel ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_craft.yaml --manoeuvre stability --speed-mps 3
+    --covariance ${CMAKE_CURRENT_SOURCE_DIR}/data/uncertainty/linear_craft_fit_summary.json --monte-carlo 20)
+planing_add_cli_test(cli.montecarlo.linear_craft TOOL planing-simulate OUT ${mc_out}/linear CODE 0
+  ARGS ${mc_linear} --output ${mc_out}/linear
+  EXPECT_FILES ${mc_out}/linear/distribution.json ${mc_out}/linear/sensitivity.json ${mc_out}/linear/samples.csv
+               ${mc_out}/linear/uncertainty.md)
+planing_add_cli_test(cli.montecarlo.covariance_alone TOOL planing-simulate OUT ${mc_out}/alone CODE 2
+  ARGS --vessel ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_craft.yaml --manoeuvre stability
+       --covariance ${CMAKE_CURRENT_SOURCE_DIR}/data/uncertainty/linear_craft_fit_summary.json --output ${mc_out}/alone
+  STDERR_REGEX "--covariance: expected it with --monte-carlo N, got it alone"
+  ABSENT_FILES ${mc_out}/alone/metrics.json ${mc_out}/alone/distribution.json)
+planing_add_cli_test(cli.montecarlo.summary_of_another_vessel TOOL planing-simulate OUT ${mc_out}/other CODE 2
+  ARGS --vessel ${PROJECT_SOURCE_DIR}/vessels/mariner.yaml --manoeuvre stability --monte-carlo 10
+       --covariance ${CMAKE_CURRENT_SOURCE_DIR}/data/uncertainty/linear_craft_fit_summary.json --output ${mc_out}/other
+  STDERR_REGEX "linear_craft_fit_summary\\.json: parameters\\[[0-9]\\]: expected a hull coefficient of vessel"
+  ABSENT_FILES ${mc_out}/other/distribution.json)
+planing_add_cli_test(cli.montecarlo.bad_range TOOL planing-simulate OUT ${mc_out}/range CODE 2
+  ARGS --vessel ${PROJECT_SOURCE_DIR}/vessels/kvlcc2_mmg.yaml --monte-carlo 10 --vary damping.kappa_roll=0.5:-0.5
+       --output ${mc_out}/range
+  STDERR_REGEX "uncertain parameter damping\\.kappa_roll: expected finite bounds with lower < upper, got 0\\.5:-0\\.5"
+  ABSENT_FILES ${mc_out}/range/distribution.json)
+planing_add_cli_test(cli.montecarlo.bad_shard TOOL planing-simulate OUT ${mc_out}/shard CODE 2
+  ARGS ${mc_linear} --shard 4/4 --output ${mc_out}/shard
+  STDERR_REGEX "--shard: expected K/N with 0 <= K < N \\(shard K of N, counted from 0\\), got '4/4'"
+  ABSENT_FILES ${mc_out}/shard/shard.json)
+foreach(k 0 1)
+  planing_add_cli_test(cli.montecarlo.shard_${k} TOOL planing-simulate OUT ${mc_out}/shard_${k} CODE 0 SETUP mc_shard_${k}
+    ARGS ${mc_linear} --shard ${k}/2 --output ${mc_out}/shard_${k}
+    EXPECT_FILES ${mc_out}/shard_${k}/shard.json ${mc_out}/shard_${k}/tasks.bin ABSENT_FILES ${mc_out}/shard_${k}/distribution.json)
+endforeach()
+planing_add_cli_test(cli.merge.two_shards TOOL planing-merge OUT ${mc_out}/merged CODE 0 REQUIRES "mc_shard_0;mc_shard_1"
+  ARGS ${mc_out}/shard_1 ${mc_out}/shard_0 --output ${mc_out}/merged
+  EXPECT_FILES ${mc_out}/merged/distribution.json ${mc_out}/merged/sensitivity.json ${mc_out}/merged/samples.csv)
+planing_add_cli_test(cli.merge.missing_shard TOOL planing-merge OUT ${mc_out}/half CODE 2 REQUIRES mc_shard_0
+  ARGS ${mc_out}/shard_0 --output ${mc_out}/half
+  STDERR_REGEX "expected all 2 shards of the study, got none for shard 1/2"
+  ABSENT_FILES ${mc_out}/half/distribution.json)
+planing_add_cli_test(cli.merge.not_a_shard TOOL planing-merge OUT ${mc_out}/notshard CODE 2
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/uncertainty --output ${mc_out}/notshard
+  STDERR_REGEX "uncertainty/shard\\.json: cannot open"
+  ABSENT_FILES ${mc_out}/notshard/distribution.json)
+# The study's central run is the plain run: same metric names and values as metrics.json.
+add_test(NAME cli.montecarlo.central_is_the_plain_run
+         COMMAND ${CMAKE_COMMAND} -DSIMULATE=$<TARGET_FILE:planing-simulate> -DOUT=${mc_out}/central
+                 "-DARGS=--vessel;${PROJECT_SOURCE_DIR}/vessels/kvlcc2_mmg.yaml;--manoeuvre;imo;--speed-kn;15.5;--full-scale-length-m;320"
+                 "-DMC_ARGS=--monte-carlo;4;--vary;hull.Nr.scale=0.9:1.1"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_uncertainty_central.cmake)
+set_tests_properties(cli.montecarlo.central_is_the_plain_run PROPERTIES LABELS unit)
+
+# Batch studies on a cluster: a real single-node Slurm cluster started by the test in a
+# scratch folder (the shipped sbatch template as a job array), and the GNU parallel recipe;
+# both merged results must equal the one-process run byte for byte. Exit 77 means skipped
+# (the programs are missing, or the daemons cannot start without root).
+foreach(cluster_test slurm_job_array gnu_parallel)
+  add_test(NAME cluster.${cluster_test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/${cluster_test}.sh
+                   $<TARGET_FILE:planing-simulate> $<TARGET_FILE:planing-merge> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cluster.${cluster_test} PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
