@@ -29,6 +29,14 @@ for case in model233_fitted_imo kvlcc2_imo mariner_imo; do
 done
 echo "plots and time series in $out_dir/*/ (*.svg, *.csv); metrics in metrics.json"
 
+# The uncertainty of the fit carried to the manoeuvres: the IMO set of the fitted craft for
+# 100 samples of the fit's joint covariance (all six channels, correlations kept), with the
+# first-order estimate beside it and every coefficient's share of every metric's variance.
+"$tools/planing-simulate" --vessel "$out_dir/model233_fit/coefficients.yaml" --manoeuvre imo \
+  --monte-carlo 100 --covariance "$out_dir/model233_fit/fit_summary.json" --seed 1 \
+  --output "$out_dir/model233_fitted_imo_uncertainty"
+echo "uncertainty: $out_dir/model233_fitted_imo_uncertainty/uncertainty.md (distribution.json, sensitivity.json, *_band.svg)"
+
 step "3/3 compare with full-scale trials"
 # Voyager (15.10 m waterjet pilot tender): model 233 Froude-scaled 1:10, 20 kn, 19 deg nozzle,
 # against the trial summary of the reference study (diameter about 150 m).
