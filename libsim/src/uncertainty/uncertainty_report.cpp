@@ -335,7 +335,7 @@ std::string BandSvg(const StudyResults& r, std::size_t q, const Offsets& off) {
     return s;
   };
   Plot track;
-  track.title = r.vessel_name + ": " + run.name + ", " + std::to_string(r.samples) + " samples, 90 % band";
+  track.title = run.name + ": " + std::to_string(r.samples) + " samples, 5 to 95 % band";
   track.x_label = "y east [m]";
   track.y_label = "x north [m]";
   track.equal_aspect = true;
@@ -365,7 +365,7 @@ std::string BandSvg(const StudyResults& r, std::size_t q, const Offsets& off) {
     }
   }
   Plot heading;
-  heading.title = "heading change after the execute";
+  heading.title = r.vessel_name + ": heading change after the execute";
   heading.x_label = "t after the execute [s]";
   heading.y_label = "psi - psi0 [deg]";
   heading.series.push_back(series("central run", t, c, "#1f77b4", false));
