@@ -40,6 +40,17 @@ int main(int argc, char** argv) {
     }
     if (shards.empty()) throw libsim::InputError("expected one or more shard folders, got none (see --help)");
     if (output.empty()) throw libsim::InputError("--output: expected the folder of the merged report, got none");
+    double bytes = 0.0;
+    for (const auto& dir : shards) {
+      std::error_code ec;
+      const auto size = std::filesystem::file_size(std::filesystem::path(dir) / "tasks.bin", ec);
+      if (!ec) bytes += static_cast<double>(size);
+    }
+    if (bytes > libsim::kMaxStudyResultBytes) {
+      throw libsim::InputError("the shards hold " + std::to_string(static_cast<long>(bytes / 1073741824.0)) +
+                               " GiB of results, more than the " + std::to_string(static_cast<long>(libsim::kMaxStudyResultBytes / 1073741824.0)) +
+                               " GiB a merge may hold in memory (libsim/uncertainty/propagation.hpp)");
+    }
     std::vector<libsim::StudyResults> parts;
     for (const auto& dir : shards) parts.push_back(libsim::ReadShard(dir));
     const libsim::StudyResults merged = libsim::MergeShards(parts, shards);

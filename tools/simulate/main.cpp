@@ -355,8 +355,15 @@ int main(int argc, char** argv) {
     const double L = vessel.particulars.length;
     double rudder = DegToRad(rudder_deg);
     const double heading = DegToRad(heading_deg > 0.0 ? heading_deg : rudder_deg);
-    if (planing_simulate::MonteCarloRequested(vm, monte_carlo)) {
-      ManoeuvreRequest request{manoeuvre, speed, rudder, heading, side, 5, 0.0, 0.0, 0.0, 0.0, options, scale.froude};
+    if (planing_simulate::MonteCarloRequested(vm, monte_carlo, !sweep.empty())) {
+      ManoeuvreRequest request;
+      request.kind = manoeuvre;
+      request.speed = speed;
+      request.rudder = rudder;
+      request.heading = heading;
+      request.side = side;
+      request.options = options;
+      request.full_scale = scale.froude;
       request.disturb_v = scale.froude ? scale.froude->SpeedToModel(disturb_v) : disturb_v;
       request.disturb_r = DegToRad(scale.froude ? scale.froude->AngularRateToModel(disturb_r_degps) : disturb_r_degps);
       request.disturb_phi = DegToRad(disturb_phi_deg);

@@ -100,7 +100,7 @@ void AddMonteCarloOptions(po::options_description* options, MonteCarloFlags* fla
       ("progress", po::bool_switch(&flags->progress), "progress bar on stderr even when it is not a terminal");
 }
 
-bool MonteCarloRequested(const po::variables_map& vm, const MonteCarloFlags& flags) {
+bool MonteCarloRequested(const po::variables_map& vm, const MonteCarloFlags& flags, bool sweep) {
   if (!vm.count("monte-carlo")) {
     for (const char* f : {"covariance", "vary", "shard"}) {
       if (vm.count(f)) throw libsim::InputError(std::string("--") + f + ": expected it with --monte-carlo N, got it alone");
@@ -112,8 +112,11 @@ bool MonteCarloRequested(const po::variables_map& vm, const MonteCarloFlags& fla
     throw libsim::InputError("--monte-carlo: expected uncertain parameters (--covariance FIT_SUMMARY.json and/or --vary "
                              "NAME=LOWER:UPPER), got none");
   }
-  if (vm.count("sweep")) throw libsim::InputError("--sweep: expected either --sweep or --monte-carlo, got both");
-  if (flags.threads < 0) throw libsim::InputError("--threads: expected 0 (one per core) or more, got " + std::to_string(flags.threads));
+  if (sweep) throw libsim::InputError("--sweep: expected either a sweep (flag or manoeuvre file) or --monte-carlo, got both");
+  if (flags.threads < 0 || flags.threads > kMaxThreads) {
+    throw libsim::InputError("--threads: expected 0 (one per core) to " + std::to_string(kMaxThreads) + ", got " +
+                             std::to_string(flags.threads));
+  }
   return true;
 }
 

@@ -26,8 +26,12 @@ struct MonteCarloFlags {
 void AddMonteCarloOptions(boost::program_options::options_description* options, MonteCarloFlags* flags);
 
 /// True when the command line asks for a Monte Carlo study; throws libsim::InputError for
-/// study flags without --monte-carlo, or --monte-carlo without uncertain parameters.
-bool MonteCarloRequested(const boost::program_options::variables_map& vm, const MonteCarloFlags& flags);
+/// study flags without --monte-carlo, --monte-carlo without uncertain parameters or with a
+/// sweep (`sweep`: from the flag or the manoeuvre file), or a thread count out of range.
+bool MonteCarloRequested(const boost::program_options::variables_map& vm, const MonteCarloFlags& flags, bool sweep);
+
+/// Most worker threads --threads accepts (far more than any node has cores).
+inline constexpr int kMaxThreads = 1024;
 
 /// Runs the study on `vessel` (loaded from `vessel_path`) and writes its outputs into
 /// `output_dir`: the report (distribution.json, sensitivity.json, samples.csv,

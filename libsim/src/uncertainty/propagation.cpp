@@ -10,6 +10,7 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -192,7 +193,8 @@ StudyResults RunUncertaintyStudy(const UncertaintyStudy& study, const StudyRunOp
   using namespace uncertainty_detail;
   const auto P = static_cast<long>(study.parameters.size());
   if (P == 0) throw InputError("uncertainty study: expected at least one uncertain parameter (a fit covariance or a range), got none");
-  if (study.samples < 2) throw InputError("uncertainty study: expected at least 2 Monte Carlo samples, got " + std::to_string(study.samples));
+  if (study.samples < 2 || study.samples > kMaxSamples) throw InputError("uncertainty study: expected 2 to " + std::to_string(kMaxSamples) + " Monte Carlo samples, got " +
+                                                                   std::to_string(study.samples));
   const ShardSpec shard = options.shard;
   if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
     throw InputError("uncertainty study: expected shard K/N with 0 <= K < N, got " + ShardText(shard));
@@ -248,6 +250,14 @@ StudyResults RunUncertaintyStudy(const UncertaintyStudy& study, const StudyRunOp
   results.first_task = 1 + work * shard.index / shard.count;
   results.end_task = 1 + work * (shard.index + 1) / shard.count;
   const long count = results.end_task - results.first_task;
+  const double bytes = static_cast<double>(count) * 8.0 *
+                       static_cast<double>(P + ValueCount(results) + BandSize(results));
+  if (bytes > kMaxStudyResultBytes) {
+    char text[160];
+    std::snprintf(text, sizeof text, "expected results of at most %.0f GiB in one process, got about %.1f GiB for %ld runs",
+                  kMaxStudyResultBytes / 1073741824.0, bytes / 1073741824.0, count);
+    throw InputError(std::string("uncertainty study: ") + text + "; run the study in shards (--shard K/N) on several processes");
+  }
   results.tasks.resize(static_cast<std::size_t>(count));
 
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());

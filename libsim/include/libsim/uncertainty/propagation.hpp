@@ -124,9 +124,17 @@ struct StudyResults {
   bool Complete() const { return first_task == 1 && end_task == total_tasks; }
 };
 
+/// Most memory the results of one process (a study, a shard or a merge) may take; a larger
+/// study is refused before it starts, with the advice to shard it. Each task keeps its
+/// parameters, metrics and band data (about 6.6 kB for a turning circle, 17 kB for the IMO set).
+/// Most Monte Carlo samples in a study (task indices stay far from overflow).
+inline constexpr long kMaxSamples = 1000000000L;
+inline constexpr double kMaxStudyResultBytes = 8.0 * 1024 * 1024 * 1024;
+
 /// Runs the study (or the shard of it that `options` names). Throws InputError for a study
-/// that cannot run (no parameters, fewer than 2 samples, a bad shard), NumericalError when
-/// the central run fails (no layout, no first order without it).
+/// that cannot run (no parameters, fewer than 2 samples, a bad shard, results beyond
+/// kMaxStudyResultBytes), NumericalError when the central run fails (no layout, no first
+/// order without it).
 StudyResults RunUncertaintyStudy(const UncertaintyStudy& study, const StudyRunOptions& options);
 
 // ---------------------------------------------------------------------------------------
