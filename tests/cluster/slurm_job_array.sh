@@ -124,7 +124,7 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 
-if ! slurmctld > "$scratch/log/slurmctld.out" 2>&1 || ! slurmd > "$scratch/log/slurmd.out" 2>&1; then
+if ! slurmctld > "$scratch/log/slurmctld.out" 2>&1 || ! slurmd -N "$host" > "$scratch/log/slurmd.out" 2>&1; then
   cat "$scratch"/log/*.out
   [ "$(id -u)" -ne 0 ] && skip "slurmctld or slurmd cannot start without root here"
   fail "slurmctld or slurmd did not start"
