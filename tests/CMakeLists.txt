@@ -172,14 +172,14 @@ planing_add_cli_test(cli.montecarlo.bad_shard TOOL planing-simulate OUT ${mc_out
   STDERR_REGEX "--shard: expected K/N with 0 <= K < N \\(shard K of N, counted from 0\\), got '4/4'"
   ABSENT_FILES ${mc_out}/shard/shard.json)
 foreach(k 0 1)
-  planing_add_cli_test(cli.montecarlo.shard_${k} TOOL planing-simulate OUT ${mc_out}/shard_${k} CODE 0 SETUP mc_shard_${k}
+  planing_add_cli_test(cli.montecarlo.shard_${k} TOOL planing-simulate OUT ${mc_out}/shard_${k} CODE 0 SETUP mc_shards
     ARGS ${mc_linear} --shard ${k}/2 --output ${mc_out}/shard_${k}
     EXPECT_FILES ${mc_out}/shard_${k}/shard.json ${mc_out}/shard_${k}/tasks.bin ABSENT_FILES ${mc_out}/shard_${k}/distribution.json)
 endforeach()
-planing_add_cli_test(cli.merge.two_shards TOOL planing-merge OUT ${mc_out}/merged CODE 0 REQUIRES "mc_shard_0;mc_shard_1"
+planing_add_cli_test(cli.merge.two_shards TOOL planing-merge OUT ${mc_out}/merged CODE 0 REQUIRES mc_shards
   ARGS ${mc_out}/shard_1 ${mc_out}/shard_0 --output ${mc_out}/merged
   EXPECT_FILES ${mc_out}/merged/distribution.json ${mc_out}/merged/sensitivity.json ${mc_out}/merged/samples.csv)
-planing_add_cli_test(cli.merge.missing_shard TOOL planing-merge OUT ${mc_out}/half CODE 2 REQUIRES mc_shard_0
+planing_add_cli_test(cli.merge.missing_shard TOOL planing-merge OUT ${mc_out}/half CODE 2 REQUIRES mc_shards
   ARGS ${mc_out}/shard_0 --output ${mc_out}/half
   STDERR_REGEX "expected all 2 shards of the study, got none for shard 1/2"
   ABSENT_FILES ${mc_out}/half/distribution.json)

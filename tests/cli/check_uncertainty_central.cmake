@@ -2,8 +2,7 @@
 # planing-simulate ARGS once plainly (metrics.json) and once with MC_ARGS added
 # (distribution.json), then checks that every run and metric of the study is in metrics.json
 # with the same number (same text: both files print the shortest round-trip form of a
-# double), and that every numeric metric of metrics.json is in the study, except the
-# manoeuvre's own inputs (zig-zag rudder and heading angles).
+# double), and that every numeric metric of metrics.json is in the study.
 #   cmake -DSIMULATE=... -DARGS=a;b;... -DMC_ARGS=... -DOUT=folder -P check_uncertainty_central.cmake
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${SIMULATE} ${ARGS} --output ${OUT}/single RESULT_VARIABLE code ERROR_VARIABLE err)
@@ -28,7 +27,17 @@ foreach(i RANGE ${last_run})
   foreach(j RANGE ${last_metric})
     string(JSON metric MEMBER "${metrics}" ${j})
     string(JSON central GET "${metrics}" ${metric} central)
+    # The IMO judgement's criteria are objects in metrics.json: the study's <name> is their
+    # value and <name>_limit their limit.
     string(JSON value ERROR_VARIABLE missing GET "${single}" ${run} ${metric})
+    if(missing AND metric MATCHES "^(.*)_limit$")
+      string(JSON value ERROR_VARIABLE missing GET "${single}" ${run} ${CMAKE_MATCH_1} limit)
+    elseif(NOT missing)
+      string(JSON type TYPE "${single}" ${run} ${metric})
+      if(type STREQUAL "OBJECT")
+        string(JSON value ERROR_VARIABLE missing GET "${single}" ${run} ${metric} value)
+      endif()
+    endif()
     if(missing)
       message(FATAL_ERROR "${run}.${metric} is in distribution.json but not in metrics.json")
     endif()
@@ -44,7 +53,7 @@ foreach(i RANGE ${last_run})
   foreach(j RANGE ${last_plain})
     string(JSON key MEMBER "${plain}" ${j})
     string(JSON type TYPE "${plain}" ${key})
-    if(type STREQUAL "NUMBER" AND NOT key MATCHES "^(rudder_deg|heading_deg)$")
+    if(type STREQUAL "NUMBER")
       string(JSON found ERROR_VARIABLE absent GET "${metrics}" ${key})
       if(absent)
         message(FATAL_ERROR "${run}.${key} is a number in metrics.json but not a metric of the study")

@@ -1,7 +1,7 @@
 // The uncertainty engine: reproducible samples, the joint distribution read from a fit
 // summary, Monte Carlo against first order on responses that are linear in the parameters
 // (tolerances from the sampling distribution of the variance estimate), determinism over
-// threads and shards, failed samples counted, and the IMO criteria.
+// threads and shards, failed samples counted, and the IMO pass probabilities.
 #include "libsim/uncertainty/propagation.hpp"
 
 #include <gmock/gmock.h>
@@ -237,7 +237,7 @@ TEST(MonteCarlo, AgreesWithFirstOrderWithinSamplingErrorForALinearResponse) {
   study.samples = 500;
   study.seed = 11;
   const UncertaintySummary s = SummariseStudy(RunUncertaintyStudy(study, {}));
-  const MetricDistribution& c = Find(s, "straight_line_stability", "sway_yaw_criterion_C");
+  const MetricDistribution& c = Find(s, "straight_line_stability", "sway_yaw_criterion_C_N2s2");
   ASSERT_EQ(c.failed_samples, 0);
   ASSERT_GT(c.first_order_std, 0.0);
   const double k = static_cast<double>(c.samples - 1);
@@ -270,7 +270,7 @@ TEST(MonteCarlo, AgreesWithFirstOrderForAUniformRangeWithinTheReportedSamplingEr
   study.samples = 400;
   study.seed = 3;
   const UncertaintySummary s = SummariseStudy(RunUncertaintyStudy(study, {}));
-  const MetricDistribution& c = Find(s, "straight_line_stability", "sway_yaw_criterion_C");
+  const MetricDistribution& c = Find(s, "straight_line_stability", "sway_yaw_criterion_C_N2s2");
   // For a uniform response m4 = 9/5 sigma^4, so se(s) = sigma sqrt(0.8 / n) / 2 to first order.
   EXPECT_NEAR(c.std_sampling_error, c.first_order_std * std::sqrt(0.8 / static_cast<double>(c.samples)) / 2.0, 0.2 * c.std_sampling_error);
   EXPECT_NEAR(c.std, c.first_order_std, kZ * c.std_sampling_error);
@@ -391,13 +391,16 @@ TEST(MonteCarlo, TheMergeOfFourShardsEqualsTheSingleRunByteForByte) {
 }
 
 TEST(MonteCarlo, CountsAndReportsFailedSamplesInsteadOfDroppingThem) {
-  // The planing test craft with GM_T from -0.5 to 0.9 m: the low-GM samples capsize in the turn.
+  // The planing test craft with GM_T from -0.24 to 0.06 m: the samples below about -0.16 m
+  // capsize in the turn (28 deg from its neutral rudder of about 1.4 deg, inside the gear's
+  // 30 deg). The range stays above -0.25 m, where the capsize is not caught by the heel limit
+  // but ends on the integrator's step limit after some 40 s (left to the simulator).
   UncertaintyStudy study;
   study.vessel = PlaningTestCraft();
   study.request.kind = "turning";
   study.request.speed = study.vessel.particulars.service_speed;
-  study.request.rudder = DegToRad(30.0);
-  study.parameters.AddUniformRange("restoring.GM_T_m", -0.5, 0.9, study.vessel);
+  study.request.rudder = DegToRad(28.0);
+  study.parameters.AddUniformRange("restoring.GM_T_m", -0.24, 0.06, study.vessel);
   study.samples = 20;
   study.seed = 1;
   const StudyResults results = RunUncertaintyStudy(study, {});
@@ -417,7 +420,7 @@ TEST(MonteCarlo, CountsAndReportsFailedSamplesInsteadOfDroppingThem) {
     EXPECT_EQ(m.failed_samples, s.failed_samples) << m.metric;
     EXPECT_EQ(m.samples + m.failed_samples, study.samples) << m.metric;
   }
-  // The -1 sd difference run (GM_T 0.2 - 0.40 m) capsizes too: no first order, and it says why.
+  // The -1 sd difference run (GM_T -0.09 - 0.087 m) capsizes too: no first order, and it says why.
   EXPECT_TRUE(std::isnan(Find(s, "turning_circle", "tactical_diameter_m").first_order_std));
   EXPECT_THAT(Find(s, "turning_circle", "tactical_diameter_m").first_order_note, HasSubstr("restoring.GM_T_m"));
   const auto files = StudyReportFiles(results);
@@ -434,7 +437,7 @@ TEST(MonteCarlo, ImoPassProbabilitiesCountTheSamplesThatPass) {
   study.samples = 8;
   const StudyResults results = RunUncertaintyStudy(study, {});
   const UncertaintySummary s = SummariseStudy(results);
-  ASSERT_EQ(s.criteria.size(), ImoCriterionNames().size() + 1);
+  ASSERT_EQ(s.criteria.size(), 13u);  // the 12 criteria of MSC.137(76) 5.2.1-5.2.3, then all_pass
   EXPECT_EQ(s.criteria.back().name, "all_pass");
   // A second route for one criterion: the advance of each sample against 4.5 L.
   std::size_t column = 0;
@@ -455,38 +458,6 @@ TEST(MonteCarlo, ImoPassProbabilitiesCountTheSamplesThatPass) {
     }
     EXPECT_GE(c.pass_probability, s.criteria.back().pass_probability) << c.name << ": all_pass cannot be likelier";
   }
-}
-
-TEST(ImoCriteria, LimitsFollowMsc137AndAMissingMetricFails) {
-  // L = 100 m, V = 5 m/s: L/V = 20 s, so the 10/10 limits are 5 + 0.5 * 20 = 15 deg and
-  // 17.5 + 0.75 * 20 = 32.5 deg.
-  std::map<std::pair<std::string, std::string>, double> m;
-  for (const std::string side : {"starboard", "port"}) {
-    m[{"turning_circle_" + side, "advance_m"}] = 450.0;           // exactly at 4.5 L: passes
-    m[{"turning_circle_" + side, "tactical_diameter_m"}] = 501.0;  // just above 5 L: fails
-    m[{"zigzag_10_10_" + side, "initial_turning_distance_m"}] = 200.0;
-    m[{"zigzag_10_10_" + side, "overshoot_1_deg"}] = 14.9;
-    m[{"zigzag_20_20_" + side, "overshoot_1_deg"}] = 26.0;
-  }
-  m[{"zigzag_10_10_starboard", "overshoot_2_deg"}] = 32.5;
-  const auto criteria = EvaluateImoCriteria(
-      [&](const std::string& run, const std::string& metric) {
-        const auto it = m.find({run, metric});
-        return it == m.end() ? std::nan("") : it->second;
-      },
-      100.0, 5.0);
-  std::map<std::string, ImoCriterion> by_name;
-  for (const auto& c : criteria) by_name[c.name] = c;
-  EXPECT_TRUE(by_name["advance_starboard_per_length"].pass);
-  EXPECT_FALSE(by_name["tactical_diameter_port_per_length"].pass);
-  EXPECT_DOUBLE_EQ(by_name["first_overshoot_10_10_port_deg"].limit, 15.0);
-  EXPECT_TRUE(by_name["first_overshoot_10_10_port_deg"].pass);
-  EXPECT_DOUBLE_EQ(by_name["second_overshoot_10_10_starboard_deg"].limit, 32.5);
-  EXPECT_TRUE(by_name["second_overshoot_10_10_starboard_deg"].pass);
-  EXPECT_FALSE(by_name["second_overshoot_10_10_port_deg"].pass);  // missing
-  EXPECT_TRUE(std::isnan(by_name["second_overshoot_10_10_port_deg"].value));
-  EXPECT_FALSE(by_name["first_overshoot_20_20_starboard_deg"].pass);
-  EXPECT_EQ(criteria.size(), 12u);
 }
 
 TEST(Shard, ParsesKOfNAndRefusesTheRest) {

@@ -124,59 +124,27 @@ void MarkNotModelled(const Vessel& vessel, json& j) {
   if (!not_modelled.empty()) j["not_modelled"] = not_modelled;
 }
 
+// Numbers and flags from the library's list (the one the Monte Carlo mode samples), text here.
+void AddNamed(const NamedMetrics& named, json& j) {
+  for (const auto& [name, value] : named.numbers) j[name] = value;
+  for (const auto& [name, value] : named.flags) j[name] = value;
+}
+
 json TurningJson(const TurningCircleMetrics& m, const ApproachState& a, const OutputScale& s, const Vessel& vessel) {
-  const double L = vessel.particulars.length;
   json j;
   j["direction"] = m.direction > 0 ? "starboard" : "port";
-  j["approach_speed_mps"] = s.Speed(m.approach_speed_mps);
-  j["execute_time_s"] = s.Time(m.execute_time_s);
-  j["neutral_rudder_deg"] = RadToDeg(a.neutral_delta);
-  j["rudder_deg"] = RadToDeg(m.rudder);
-  j["advance_m"] = s.Length(m.advance_m);
-  j["transfer_m"] = s.Length(m.transfer_m);
-  j["tactical_diameter_m"] = s.Length(m.tactical_diameter_m);
-  j["advance_per_length"] = m.advance_m / L;
-  j["tactical_diameter_per_length"] = m.tactical_diameter_m / L;
-  j["time_to_90deg_s"] = s.Time(m.time_to_90deg_s);
-  j["time_to_180deg_s"] = s.Time(m.time_to_180deg_s);
-  j["distance_to_10deg_heading_m"] = s.Length(m.distance_to_10deg_heading_m);
   j["steady_method"] = SteadyTurnMethodName(m.steady_method);
-  j["steady_state_reached"] = m.steady_state_reached;
-  if (m.steady_deviation) j["steady_deviation_percent"] = 100.0 * *m.steady_deviation;
   j["steady_note"] = m.steady_note;
-  if (m.steady_turning_diameter_m) j["steady_turning_diameter_m"] = s.Length(*m.steady_turning_diameter_m);
-  if (m.steady_speed_mps) j["steady_speed_mps"] = s.Speed(*m.steady_speed_mps);
-  if (m.speed_loss_fraction) j["speed_loss_percent"] = 100.0 * *m.speed_loss_fraction;
-  if (m.steady_rate_of_turn_degps) j["steady_rate_of_turn_degps"] = s.Rate(*m.steady_rate_of_turn_degps);
-  if (m.steady_drift_deg) j["steady_drift_deg"] = *m.steady_drift_deg;
-  if (m.steady_heel_deg) j["steady_heel_deg"] = *m.steady_heel_deg;
-  if (m.steady_trim_deg) j["steady_trim_deg"] = *m.steady_trim_deg;
-  if (m.steady_sinkage_m) j["steady_sinkage_m"] = s.Length(*m.steady_sinkage_m);
-  j["max_heel_deg"] = m.max_heel_deg;
+  AddNamed(TurningCircleNamedMetrics(m, a, vessel, s.froude), j);
   MarkNotModelled(vessel, j);
   return j;
 }
 
 json ZigZagJson(const ZigZagMetrics& m, const ApproachState& a, const OutputScale& s, double L) {
   json j;
-  j["rudder_deg"] = m.rudder_deg;
-  j["switching_heading_deg"] = m.heading_deg;
   j["first_side"] = m.first_side > 0 ? "starboard" : "port";
-  j["approach_speed_mps"] = s.Speed(a.speed);
-  j["execute_time_s"] = s.Time(m.execute_time_s);
-  j["neutral_rudder_deg"] = RadToDeg(a.neutral_delta);
-  j["initial_turning_time_to_switching_heading_s"] = s.Time(m.initial_turning_time_to_switching_heading_s);
-  if (m.initial_turning_time_to_rudder_reversal_s) {
-    j["initial_turning_time_to_rudder_reversal_s"] = s.Time(*m.initial_turning_time_to_rudder_reversal_s);
-  }
-  j["initial_turning_distance_m"] = s.Length(m.initial_turning_distance_m);
-  j["initial_turning_distance_per_length"] = m.initial_turning_distance_m / L;
   j["extremum_method"] = m.extremum_method;
-  for (std::size_t k = 0; k < m.overshoot_deg.size(); ++k) {
-    j["overshoot_" + std::to_string(k + 1) + "_deg"] = m.overshoot_deg[k];
-    j["time_to_check_yaw_" + std::to_string(k + 1) + "_s"] = s.Time(m.time_to_check_yaw_s[k]);
-  }
-  if (m.period_s) j["period_s"] = s.Time(*m.period_s);
+  AddNamed(ZigZagNamedMetrics(m, a, L, s.froude), j);
   return j;
 }
 
@@ -419,26 +387,15 @@ int main(int argc, char** argv) {
       };
       auto stability = [&]() {
         const auto st = AnalyseStraightLineStability(craft, speed);
-        // Froude scaling of the linearisation: rates and eigenvalues as 1/time; C as the
-        // product force / speed times moment times time (Y_v N_r).
         const double rate = scale.froude ? 1.0 / std::sqrt(scale.froude->scale()) : 1.0;
-        const double c_scale = scale.Force(1.0) * scale.Moment(1.0) * scale.Time(1.0) / scale.Speed(1.0);
         json j;
         j["about"] = "trimmed straight running at the approach speed (neutral rudder, drift, heel and trim of the approach)";
-        j["neutral_rudder_deg"] = RadToDeg(st.about.neutral_delta);
-        j["drift_deg"] = RadToDeg(st.about.drift);
-        j["speed_mps"] = scale.Speed(st.about.speed);
-        j["largest_real_part_per_s"] = st.largest_real_part * rate;
+        AddNamed(StabilityNamedMetrics(st, scale.froude), j);
         json eigenvalues = json::array();
         for (std::size_t k = 0; k < st.eigenvalue_real.size(); ++k) {
           eigenvalues.push_back({{"real_per_s", st.eigenvalue_real[k] * rate}, {"imag_per_s", st.eigenvalue_imag[k] * rate}});
         }
         j["eigenvalues"] = eigenvalues;
-        j["sway_yaw_criterion_C_N2s2"] = st.criterion * c_scale;
-        j["sway_yaw_criterion_C_prime"] = st.criterion_prime;
-        j["nomoto_gain_K_per_s"] = st.nomoto_gain * rate;
-        j["nomoto_time_constant_T_s"] = scale.Time(st.nomoto_time_constant);
-        j["straight_line_stable"] = st.stable;
         metrics["straight_line_stability"] = j;
       };
       if (manoeuvre == "turning") {
@@ -498,9 +455,7 @@ int main(int argc, char** argv) {
           WriteTimeSeries(out(name_of("pullout.csv")), r.record, scale);
           WriteFileAtomically(out(name_of("pullout_track.svg")), TrackSvg(craft.name + ": pull-out", r.record, scale, nullptr));
         }
-        metrics["pull_out"] = {{"steady_rate_of_turn_degps", scale.Rate(r.metrics.steady_rate_degps)},
-                               {"residual_rate_of_turn_degps", scale.Rate(r.metrics.residual_rate_degps)},
-                               {"returns_to_straight", r.metrics.returns_to_straight}};
+        AddNamed(PullOutNamedMetrics(r.metrics, scale.froude), metrics["pull_out"]);
       } else if (manoeuvre == "disturbance") {
         DisturbanceSpec spec;
         spec.approach_speed = speed;
@@ -514,12 +469,7 @@ int main(int argc, char** argv) {
           WriteTimeSeries(out(name_of("disturbance.csv")), r.record, scale);
           WriteFileAtomically(out(name_of("disturbance_time.svg")), TimeHistorySvg(craft.name + ": initial disturbance", r.record, scale, false));
         }
-        metrics["initial_disturbance"] = {{"final_rate_of_turn_degps", scale.Rate(r.metrics.final_rate_degps)},
-                                          {"final_sway_mps", scale.Speed(r.metrics.final_sway_mps)},
-                                          {"final_heel_deg", r.metrics.final_heel_deg},
-                                          {"final_trim_change_deg", r.metrics.final_trim_change_deg},
-                                          {"heading_change_deg", r.metrics.heading_change_deg},
-                                          {"returns_to_equilibrium", r.metrics.returns_to_equilibrium}};
+        AddNamed(DisturbanceNamedMetrics(r.metrics, scale.froude), metrics["initial_disturbance"]);
       } else if (manoeuvre == "stability") {
         stability();
       } else if (manoeuvre == "imo") {

@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "libsim/errors.hpp"
 
 namespace libsim {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Output scaling: identity at the vessel file's scale, Froude scaling otherwise.
 struct Scale {
@@ -19,6 +16,8 @@ struct Scale {
   double Time(double v) const { return froude ? froude->TimeToFull(v) : v; }
   double Speed(double v) const { return froude ? froude->SpeedToFull(v) : v; }
   double Rate(double v) const { return froude ? froude->AngularRateToFull(v) : v; }
+  double Force(double v) const { return froude ? froude->ForceToFull(v) : v; }
+  double Moment(double v) const { return froude ? froude->MomentToFull(v) : v; }
 };
 
 std::string StepName(std::size_t index, const char* what) {
@@ -27,38 +26,9 @@ std::string StepName(std::size_t index, const char* what) {
   return name;
 }
 
-void AddTurningMetrics(ManoeuvreRun& run, const TurningCircleMetrics& m, const Scale& s, double L) {
-  auto& v = run.metrics;
-  v.emplace_back("approach_speed_mps", s.Speed(m.approach_speed_mps));
-  v.emplace_back("advance_m", s.Length(m.advance_m));
-  v.emplace_back("transfer_m", s.Length(m.transfer_m));
-  v.emplace_back("tactical_diameter_m", s.Length(m.tactical_diameter_m));
-  v.emplace_back("advance_per_length", m.advance_m / L);
-  v.emplace_back("tactical_diameter_per_length", m.tactical_diameter_m / L);
-  v.emplace_back("time_to_90deg_s", s.Time(m.time_to_90deg_s));
-  v.emplace_back("time_to_180deg_s", s.Time(m.time_to_180deg_s));
-  v.emplace_back("distance_to_10deg_heading_m", s.Length(m.distance_to_10deg_heading_m));
-  if (m.steady_turning_diameter_m) v.emplace_back("steady_turning_diameter_m", s.Length(*m.steady_turning_diameter_m));
-  if (m.steady_speed_mps) v.emplace_back("steady_speed_mps", s.Speed(*m.steady_speed_mps));
-  if (m.speed_loss_fraction) v.emplace_back("speed_loss_percent", 100.0 * *m.speed_loss_fraction);
-  if (m.steady_rate_of_turn_degps) v.emplace_back("steady_rate_of_turn_degps", s.Rate(*m.steady_rate_of_turn_degps));
-  if (m.steady_drift_deg) v.emplace_back("steady_drift_deg", *m.steady_drift_deg);
-  if (m.steady_heel_deg) v.emplace_back("steady_heel_deg", *m.steady_heel_deg);
-  if (m.steady_trim_deg) v.emplace_back("steady_trim_deg", *m.steady_trim_deg);
-  if (m.steady_sinkage_m) v.emplace_back("steady_sinkage_m", s.Length(*m.steady_sinkage_m));
-  v.emplace_back("max_heel_deg", m.max_heel_deg);
-}
-
-void AddZigZagMetrics(ManoeuvreRun& run, const ZigZagMetrics& m, const Scale& s, double L) {
-  auto& v = run.metrics;
-  v.emplace_back("initial_turning_time_s", s.Time(m.initial_turning_time_s));
-  v.emplace_back("initial_turning_distance_m", s.Length(m.initial_turning_distance_m));
-  v.emplace_back("initial_turning_distance_per_length", m.initial_turning_distance_m / L);
-  for (std::size_t k = 0; k < m.overshoot_deg.size(); ++k) {
-    v.emplace_back("overshoot_" + std::to_string(k + 1) + "_deg", m.overshoot_deg[k]);
-    v.emplace_back("time_to_check_yaw_" + std::to_string(k + 1) + "_s", s.Time(m.time_to_check_yaw_s[k]));
-  }
-  if (m.period_s) v.emplace_back("period_s", s.Time(*m.period_s));
+void Take(ManoeuvreRun& run, NamedMetrics m) {
+  run.metrics = std::move(m.numbers);
+  run.flags = std::move(m.flags);
 }
 
 // Runs `body` for the run named `name`; a numerical failure is recorded, not thrown.
@@ -79,6 +49,118 @@ void Attempt(ManoeuvreSetResult& set, const std::string& name, Body body) {
 
 }  // namespace
 
+NamedMetrics TurningCircleNamedMetrics(const TurningCircleMetrics& m, const ApproachState& approach,
+                                       const Vessel& vessel, const std::optional<FroudeScaling>& full_scale) {
+  const Scale s{full_scale};
+  const double L = vessel.particulars.length;
+  NamedMetrics out;
+  auto& v = out.numbers;
+  auto add = [&](const std::string& name, double value) {
+    if (NotModelledReason(vessel, name).empty()) v.emplace_back(name, value);
+  };
+  add("approach_speed_mps", s.Speed(m.approach_speed_mps));
+  add("execute_time_s", s.Time(m.execute_time_s));
+  add("neutral_rudder_deg", RadToDeg(approach.neutral_delta));
+  add("rudder_deg", RadToDeg(m.rudder));
+  add("advance_m", s.Length(m.advance_m));
+  add("transfer_m", s.Length(m.transfer_m));
+  add("tactical_diameter_m", s.Length(m.tactical_diameter_m));
+  add("advance_per_length", m.advance_m / L);
+  add("tactical_diameter_per_length", m.tactical_diameter_m / L);
+  add("time_to_90deg_s", s.Time(m.time_to_90deg_s));
+  add("time_to_180deg_s", s.Time(m.time_to_180deg_s));
+  add("distance_to_10deg_heading_m", s.Length(m.distance_to_10deg_heading_m));
+  if (m.steady_deviation) add("steady_deviation_percent", 100.0 * *m.steady_deviation);
+  if (m.steady_turning_diameter_m) add("steady_turning_diameter_m", s.Length(*m.steady_turning_diameter_m));
+  if (m.steady_speed_mps) add("steady_speed_mps", s.Speed(*m.steady_speed_mps));
+  if (m.speed_loss_fraction) add("speed_loss_percent", 100.0 * *m.speed_loss_fraction);
+  if (m.steady_rate_of_turn_degps) add("steady_rate_of_turn_degps", s.Rate(*m.steady_rate_of_turn_degps));
+  if (m.steady_drift_deg) add("steady_drift_deg", *m.steady_drift_deg);
+  if (m.steady_heel_deg) add("steady_heel_deg", *m.steady_heel_deg);
+  if (m.steady_trim_deg) add("steady_trim_deg", *m.steady_trim_deg);
+  if (m.steady_sinkage_m) add("steady_sinkage_m", s.Length(*m.steady_sinkage_m));
+  add("max_heel_deg", m.max_heel_deg);
+  out.flags.emplace_back("steady_state_reached", m.steady_state_reached);
+  return out;
+}
+
+NamedMetrics ZigZagNamedMetrics(const ZigZagMetrics& m, const ApproachState& approach, double length,
+                                const std::optional<FroudeScaling>& full_scale) {
+  const Scale s{full_scale};
+  NamedMetrics out;
+  auto& v = out.numbers;
+  v.emplace_back("rudder_deg", m.rudder_deg);
+  v.emplace_back("switching_heading_deg", m.heading_deg);
+  v.emplace_back("approach_speed_mps", s.Speed(approach.speed));
+  v.emplace_back("execute_time_s", s.Time(m.execute_time_s));
+  v.emplace_back("neutral_rudder_deg", RadToDeg(approach.neutral_delta));
+  v.emplace_back("initial_turning_time_to_switching_heading_s", s.Time(m.initial_turning_time_to_switching_heading_s));
+  if (m.initial_turning_time_to_rudder_reversal_s) {
+    v.emplace_back("initial_turning_time_to_rudder_reversal_s", s.Time(*m.initial_turning_time_to_rudder_reversal_s));
+  }
+  v.emplace_back("initial_turning_distance_m", s.Length(m.initial_turning_distance_m));
+  v.emplace_back("initial_turning_distance_per_length", m.initial_turning_distance_m / length);
+  for (std::size_t k = 0; k < m.overshoot_deg.size(); ++k) {
+    v.emplace_back("overshoot_" + std::to_string(k + 1) + "_deg", m.overshoot_deg[k]);
+    v.emplace_back("time_to_check_yaw_" + std::to_string(k + 1) + "_s", s.Time(m.time_to_check_yaw_s[k]));
+  }
+  if (m.period_s) v.emplace_back("period_s", s.Time(*m.period_s));
+  return out;
+}
+
+NamedMetrics StabilityNamedMetrics(const StraightLineStability& st, const std::optional<FroudeScaling>& full_scale) {
+  const Scale s{full_scale};
+  // Froude scaling of the linearisation: rates and eigenvalues as 1/time; C as the product
+  // force / speed times moment times time (Y_v N_r).
+  const double rate = full_scale ? 1.0 / std::sqrt(full_scale->scale()) : 1.0;
+  const double c_scale = s.Force(1.0) * s.Moment(1.0) * s.Time(1.0) / s.Speed(1.0);
+  NamedMetrics out;
+  auto& v = out.numbers;
+  v.emplace_back("neutral_rudder_deg", RadToDeg(st.about.neutral_delta));
+  v.emplace_back("drift_deg", RadToDeg(st.about.drift));
+  v.emplace_back("speed_mps", s.Speed(st.about.speed));
+  v.emplace_back("largest_real_part_per_s", st.largest_real_part * rate);
+  v.emplace_back("sway_yaw_criterion_C_N2s2", st.criterion * c_scale);
+  v.emplace_back("sway_yaw_criterion_C_prime", st.criterion_prime);
+  v.emplace_back("nomoto_gain_K_per_s", st.nomoto_gain * rate);
+  v.emplace_back("nomoto_time_constant_T_s", s.Time(st.nomoto_time_constant));
+  out.flags.emplace_back("straight_line_stable", st.stable);
+  return out;
+}
+
+NamedMetrics PullOutNamedMetrics(const PullOutMetrics& m, const std::optional<FroudeScaling>& full_scale) {
+  const Scale s{full_scale};
+  NamedMetrics out;
+  out.numbers = {{"steady_rate_of_turn_degps", s.Rate(m.steady_rate_degps)},
+                 {"residual_rate_of_turn_degps", s.Rate(m.residual_rate_degps)}};
+  out.flags = {{"returns_to_straight", m.returns_to_straight}};
+  return out;
+}
+
+NamedMetrics DisturbanceNamedMetrics(const DisturbanceMetrics& m, const std::optional<FroudeScaling>& full_scale) {
+  const Scale s{full_scale};
+  NamedMetrics out;
+  out.numbers = {{"final_rate_of_turn_degps", s.Rate(m.final_rate_degps)},
+                 {"final_sway_mps", s.Speed(m.final_sway_mps)},
+                 {"final_heel_deg", m.final_heel_deg},
+                 {"final_trim_change_deg", m.final_trim_change_deg},
+                 {"heading_change_deg", m.heading_change_deg}};
+  out.flags = {{"returns_to_equilibrium", m.returns_to_equilibrium}};
+  return out;
+}
+
+NamedMetrics ImoNamedMetrics(const ImoAssessment& assessment) {
+  NamedMetrics out;
+  for (const auto& c : assessment.criteria) {
+    out.numbers.emplace_back(c.name, c.value);
+    out.numbers.emplace_back(c.name + "_limit", c.limit);
+    out.flags.emplace_back(c.name + "_pass", c.pass);
+  }
+  out.numbers.emplace_back("L_over_V_s", assessment.length_over_speed);
+  out.flags.emplace_back("all_pass", assessment.all_pass);
+  return out;
+}
+
 const ManoeuvreRun* ManoeuvreSetResult::Find(const std::string& name) const {
   for (const auto& r : runs) if (r.name == name) return &r;
   return nullptr;
@@ -98,7 +180,7 @@ std::vector<double> ReverseSpiralRates(double r_max) {
 }
 
 ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest& request, bool keep_tracks) {
-  const Scale s{request.full_scale};
+  const std::optional<FroudeScaling>& scale = request.full_scale;
   const double L = vessel.particulars.length;
   const double speed = request.speed;
   // The study needs the tracks and the metrics, not the force of each module at each sample.
@@ -106,31 +188,28 @@ ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest&
   options.record_forces = false;
   ManoeuvreSetResult set;
 
-  auto turning = [&](double rudder, const std::string& name) {
+  auto turning = [&](double rudder, const std::string& name, TurningCircleMetrics* kept = nullptr) {
     Attempt(set, name, [&](ManoeuvreRun& run) {
       auto r = SimulateTurningCircle(vessel, {speed, rudder, 0.0}, options);
-      AddTurningMetrics(run, r.metrics, s, L);
+      Take(run, TurningCircleNamedMetrics(r.metrics, r.record.approach, vessel, scale));
       run.is_turning_circle = true;
       run.execute_time = r.record.execute_time;
-      if (keep_tracks) run.track = r.record.ToTrack();
+      if (keep_tracks) run.track = r.record.ToTrack(vessel.active_dofs);
+      if (kept != nullptr) *kept = r.metrics;
     });
   };
-  auto zigzag = [&](double rudder, double heading, int side, const std::string& name) {
+  auto zigzag = [&](double rudder, double heading, int side, const std::string& name, ZigZagMetrics* kept = nullptr) {
     Attempt(set, name, [&](ManoeuvreRun& run) {
       auto r = SimulateZigZag(vessel, {speed, rudder, heading, side, request.zigzag_switches}, options);
-      AddZigZagMetrics(run, r.metrics, s, L);
+      Take(run, ZigZagNamedMetrics(r.metrics, r.record.approach, L, scale));
       run.execute_time = r.record.execute_time;
-      if (keep_tracks) run.track = r.record.ToTrack();
+      if (keep_tracks) run.track = r.record.ToTrack(vessel.active_dofs);
+      if (kept != nullptr) *kept = r.metrics;
     });
   };
   auto stability = [&]() {
-    Attempt(set, "straight_line_stability", [&](ManoeuvreRun& run) {
-      const auto st = AnalyseStraightLineStability(vessel, speed);
-      run.metrics.emplace_back("largest_real_part_per_s",
-                               st.largest_real_part / (request.full_scale ? std::sqrt(request.full_scale->scale()) : 1.0));
-      run.metrics.emplace_back("sway_yaw_criterion_C", st.criterion);
-      run.flags.emplace_back("straight_line_stable", st.stable);
-    });
+    Attempt(set, "straight_line_stability",
+            [&](ManoeuvreRun& run) { Take(run, StabilityNamedMetrics(AnalyseStraightLineStability(vessel, speed), scale)); });
   };
 
   const std::string& kind = request.kind;
@@ -146,14 +225,15 @@ ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest&
       spec.rudder_angles = DirectSpiralRudderAngles(rudder);
       const auto r = SimulateDirectSpiral(vessel, spec, options);
       for (std::size_t i = 0; i < r.points.size(); ++i) {
-        run.metrics.emplace_back(StepName(i, "r_degps"), s.Rate(r.points[i].rate_of_turn_degps));
+        run.metrics.emplace_back(StepName(i, "r_degps"), Scale{scale}.Rate(r.points[i].rate_of_turn_degps));
       }
     });
   } else if (kind == "reverse-spiral") {
     Attempt(set, "reverse_spiral", [&](ManoeuvreRun& run) {
       const auto tc = SimulateTurningCircle(vessel, {speed, rudder, 0.0}, options);
       if (!tc.metrics.steady_rate_of_turn_degps) {
-        throw NumericalError("reverse spiral: the full-rudder turn that sets the rates of turn reached no steady rate");
+        throw NumericalError("reverse spiral: the full-rudder turn that sets the rates of turn reached no steady rate (" +
+                             tc.metrics.steady_note + ")");
       }
       ReverseSpiralSpec spec;
       spec.approach_speed = speed;
@@ -161,20 +241,18 @@ ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest&
       const auto r = SimulateReverseSpiral(vessel, spec, options);
       for (std::size_t i = 0; i < r.points.size(); ++i) {
         run.metrics.emplace_back(StepName(i, "delta_deg"), r.points[i].rudder_deg);
-        run.metrics.emplace_back(StepName(i, "r_degps"), s.Rate(r.points[i].rate_of_turn_degps));
+        run.metrics.emplace_back(StepName(i, "r_degps"), Scale{scale}.Rate(r.points[i].rate_of_turn_degps));
       }
       const auto loop = AnalyseInstabilityLoop(r);
       run.metrics.emplace_back("instability_loop_width_deg", loop.width_deg);
-      run.metrics.emplace_back("instability_loop_height_degps", s.Rate(loop.height_degps));
+      run.metrics.emplace_back("instability_loop_height_degps", Scale{scale}.Rate(loop.height_degps));
     });
   } else if (kind == "pullout") {
     Attempt(set, "pull_out", [&](ManoeuvreRun& run) {
       const auto r = SimulatePullOut(vessel, {speed, request.side * rudder, 0.0, 60.0}, options);
-      run.metrics.emplace_back("steady_rate_of_turn_degps", s.Rate(r.metrics.steady_rate_degps));
-      run.metrics.emplace_back("residual_rate_of_turn_degps", s.Rate(r.metrics.residual_rate_degps));
-      run.flags.emplace_back("returns_to_straight", r.metrics.returns_to_straight);
+      Take(run, PullOutNamedMetrics(r.metrics, scale));
       run.execute_time = r.record.execute_time;
-      if (keep_tracks) run.track = r.record.ToTrack();
+      if (keep_tracks) run.track = r.record.ToTrack(vessel.active_dofs);
     });
   } else if (kind == "disturbance") {
     Attempt(set, "initial_disturbance", [&](ManoeuvreRun& run) {
@@ -185,62 +263,54 @@ ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest&
       spec.heel = request.disturb_phi;
       spec.trim = request.disturb_theta;
       const auto r = SimulateDisturbance(vessel, spec, options);
-      run.metrics.emplace_back("final_rate_of_turn_degps", s.Rate(r.metrics.final_rate_degps));
-      run.metrics.emplace_back("final_sway_mps", s.Speed(r.metrics.final_sway_mps));
-      run.metrics.emplace_back("final_heel_deg", r.metrics.final_heel_deg);
-      run.metrics.emplace_back("final_trim_change_deg", r.metrics.final_trim_change_deg);
-      run.metrics.emplace_back("heading_change_deg", r.metrics.heading_change_deg);
-      run.flags.emplace_back("returns_to_equilibrium", r.metrics.returns_to_equilibrium);
+      Take(run, DisturbanceNamedMetrics(r.metrics, scale));
       run.execute_time = r.record.execute_time;
-      if (keep_tracks) run.track = r.record.ToTrack();
+      if (keep_tracks) run.track = r.record.ToTrack(vessel.active_dofs);
     });
   } else if (kind == "stability") {
     stability();
   } else if (kind == "imo") {
-    // IMO MSC.137(76): turning circles at 35 deg or the maximum rudder angle if smaller.
-    const double imo_rudder = std::min(DegToRad(35.0), vessel.steering.max_angle);
-    turning(imo_rudder, "turning_circle_starboard");
-    turning(-imo_rudder, "turning_circle_port");
-    zigzag(DegToRad(10.0), DegToRad(10.0), 1, "zigzag_10_10_starboard");
-    zigzag(DegToRad(10.0), DegToRad(10.0), -1, "zigzag_10_10_port");
-    zigzag(DegToRad(20.0), DegToRad(20.0), 1, "zigzag_20_20_starboard");
-    zigzag(DegToRad(20.0), DegToRad(20.0), -1, "zigzag_20_20_port");
+    // IMO MSC.137(76): turning circles at 35 deg or the largest rudder angle if smaller, from
+    // the neutral rudder: to each side, the gear's stop limits the command (as planing-simulate).
+    double neutral = 0.0;
+    bool approach_found = true;
+    try {
+      neutral = SolveApproach(vessel, speed, options).neutral_delta;
+    } catch (const NumericalError&) {
+      approach_found = false;  // every run below fails on it and says why
+    }
+    ImoManoeuvreSet imo;
+    const std::size_t first = set.runs.size();
+    turning(std::min(DegToRad(35.0), vessel.steering.max_angle - neutral), "turning_circle_starboard", &imo.turning_starboard);
+    turning(-std::min(DegToRad(35.0), vessel.steering.max_angle + neutral), "turning_circle_port", &imo.turning_port);
+    zigzag(DegToRad(10.0), DegToRad(10.0), 1, "zigzag_10_10_starboard", &imo.zigzag_10_starboard);
+    zigzag(DegToRad(10.0), DegToRad(10.0), -1, "zigzag_10_10_port", &imo.zigzag_10_port);
+    zigzag(DegToRad(20.0), DegToRad(20.0), 1, "zigzag_20_20_starboard", &imo.zigzag_20_starboard);
+    zigzag(DegToRad(20.0), DegToRad(20.0), -1, "zigzag_20_20_port", &imo.zigzag_20_port);
     stability();
+    ManoeuvreRun judged;
+    judged.name = "imo_msc137_76";
+    std::string failed;
+    for (std::size_t i = first; i < first + 6; ++i) {
+      if (!set.runs[i].failure.empty()) failed += (failed.empty() ? "" : ", ") + set.runs[i].name;
+    }
+    if (!approach_found || !failed.empty()) {
+      judged.failure = "the criteria need every run of the set; failed: " + (failed.empty() ? "the approach" : failed);
+    } else {
+      try {
+        // L/V of the ship (full scale when scaled), V the speed the manoeuvres started from.
+        const Scale s{scale};
+        Take(judged, ImoNamedMetrics(AssessImoMsc137(imo, L, s.Length(L) / s.Speed(imo.turning_starboard.approach_speed_mps))));
+      } catch (const InputError& e) {
+        judged.failure = std::string("the IMO criteria could not be judged: ") + e.what();
+      }
+    }
+    set.runs.push_back(std::move(judged));
   } else {
     throw InputError("manoeuvre: expected turning, zigzag, spiral, reverse-spiral, pullout, disturbance, stability or imo, got '" +
                      kind + "'");
   }
   return set;
-}
-
-std::vector<ImoCriterion> EvaluateImoCriteria(
-    const std::function<double(const std::string& run, const std::string& metric)>& metric, double length,
-    double speed) {
-  const double LV = length / speed;
-  std::vector<ImoCriterion> out;
-  auto check = [&](const std::string& name, double value, double limit) {
-    out.push_back({name, value, limit, std::isfinite(value) && value <= limit});
-  };
-  for (const std::string side : {"starboard", "port"}) {
-    const std::string tc = "turning_circle_" + side, z10 = "zigzag_10_10_" + side, z20 = "zigzag_20_20_" + side;
-    check("advance_" + side + "_per_length", metric(tc, "advance_m") / length, 4.5);
-    check("tactical_diameter_" + side + "_per_length", metric(tc, "tactical_diameter_m") / length, 5.0);
-    check("initial_turning_distance_" + side + "_per_length", metric(z10, "initial_turning_distance_m") / length, 2.5);
-    check("first_overshoot_10_10_" + side + "_deg", metric(z10, "overshoot_1_deg"),
-          LV < 10.0 ? 10.0 : LV < 30.0 ? 5.0 + 0.5 * LV : 20.0);
-    check("second_overshoot_10_10_" + side + "_deg", metric(z10, "overshoot_2_deg"),
-          LV < 10.0 ? 25.0 : LV < 30.0 ? 17.5 + 0.75 * LV : 40.0);
-    check("first_overshoot_20_20_" + side + "_deg", metric(z20, "overshoot_1_deg"), 25.0);
-  }
-  return out;
-}
-
-std::vector<std::string> ImoCriterionNames() {
-  std::vector<std::string> names;
-  for (const auto& c : EvaluateImoCriteria([](const std::string&, const std::string&) { return kNaN; }, 1.0, 1.0)) {
-    names.push_back(c.name);
-  }
-  return names;
 }
 
 }  // namespace libsim

@@ -26,6 +26,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // value: beyond the end of most samples' records the percentiles would describe a few
 // stragglers, not the distribution.
 constexpr double kBandCoverage = 0.9;
+// The run that holds the IMO judgement (manoeuvre_set.hpp, ImoNamedMetrics).
+constexpr const char* kImoRun = "imo_msc137_76";
 
 // Quantile p of sorted values by linear interpolation between order statistics (Hyndman and
 // Fan 1996, definition 7).
@@ -213,7 +215,7 @@ UncertaintySummary SummariseStudy(const StudyResults& r) {
       s.metrics.push_back(std::move(d));
       s.sensitivity.push_back(std::move(sens));
     }
-    for (std::size_t f = 0; f < run.flags.size(); ++f) {
+    for (std::size_t f = 0; f < run.flags.size() && run.name != kImoRun; ++f) {
       const std::size_t col = off.values[q] + run.metrics.size() + f;
       FlagDistribution d;
       d.run = run.name;
@@ -230,43 +232,34 @@ UncertaintySummary SummariseStudy(const StudyResults& r) {
     }
   }
 
-  if (r.manoeuvre == "imo") {
-    auto criteria_of = [&](const StudyResults::Task& t) {
-      return EvaluateImoCriteria(
-          [&](const std::string& run, const std::string& metric) {
-            for (std::size_t q = 0; q < r.runs.size(); ++q) {
-              if (r.runs[q].name != run) continue;
-              for (std::size_t m = 0; m < r.runs[q].metrics.size(); ++m) {
-                if (r.runs[q].metrics[m] == metric) return t.values[off.values[q] + m];
-              }
-            }
-            return kNaN;
-          },
-          r.length, r.speed);
+  // The IMO judgement is a run of its own (ImoNamedMetrics): a pass flag per criterion.
+  for (std::size_t q = 0; q < r.runs.size(); ++q) {
+    const auto& run = r.runs[q];
+    if (run.name != kImoRun) continue;
+    auto number = [&](const StudyResults::Task& t, const std::string& name) {
+      const auto it = std::find(run.metrics.begin(), run.metrics.end(), name);
+      return it == run.metrics.end() ? kNaN : t.values[off.values[q] + static_cast<std::size_t>(it - run.metrics.begin())];
     };
-    const auto central = criteria_of(r.central);
-    std::vector<long> pass(central.size() + 1, 0), failed(central.size() + 1, 0);
-    for (std::size_t k = 0; k < N; ++k) {
-      const auto c = criteria_of(sample(k));
-      bool all = true, any_missing = false;
-      for (std::size_t i = 0; i < c.size(); ++i) {
-        if (c[i].pass) ++pass[i];
-        if (!std::isfinite(c[i].value)) {
-          ++failed[i];
-          any_missing = true;
-        }
-        all = all && c[i].pass;
+    for (std::size_t f = 0; f < run.flags.size(); ++f) {
+      const std::string& flag = run.flags[f];
+      const bool all = flag == "all_pass";
+      if (!all && !flag.ends_with("_pass")) continue;
+      const std::string name = all ? flag : flag.substr(0, flag.size() - 5);
+      const std::size_t col = off.values[q] + run.metrics.size() + f;
+      CriterionDistribution c;
+      c.name = name;
+      c.limit = all ? kNaN : number(r.central, name + "_limit");
+      c.central_value = all ? kNaN : number(r.central, name);
+      c.central_pass = r.central.values[col] == 1.0;
+      long pass = 0;
+      for (std::size_t k = 0; k < N; ++k) {
+        const double v = sample(k).values[col];
+        if (v == 1.0) ++pass;
+        if (std::isnan(v)) ++c.failed_samples;
       }
-      if (all) ++pass.back();
-      if (any_missing) ++failed.back();
+      c.pass_probability = static_cast<double>(pass) / static_cast<double>(N);
+      s.criteria.push_back(c);
     }
-    bool central_all = true;
-    for (std::size_t i = 0; i < central.size(); ++i) {
-      s.criteria.push_back({central[i].name, central[i].limit, central[i].value, central[i].pass,
-                            static_cast<double>(pass[i]) / static_cast<double>(N), failed[i]});
-      central_all = central_all && central[i].pass;
-    }
-    s.criteria.push_back({"all_pass", kNaN, kNaN, central_all, static_cast<double>(pass.back()) / static_cast<double>(N), failed.back()});
   }
   return s;
 }
@@ -420,7 +413,7 @@ std::string DistributionJson(const StudyResults& r, const UncertaintySummary& s)
   for (const auto& f : s.failures) ++run_failures[f.run];
   for (const auto& run : r.runs) {
     Json entry{{"failed_samples", run_failures[run.name]}, {"metrics", Json::object()}};
-    if (!run.flags.empty()) entry["probabilities"] = Json::object();
+    if (!run.flags.empty() && run.name != kImoRun) entry["probabilities"] = Json::object();
     manoeuvres[run.name] = entry;
   }
   for (const auto& d : s.metrics) {

@@ -14,13 +14,13 @@
 // reached in time) is reported as failed with the reason, and the other runs of the set still
 // run: a sample of a Monte Carlo study is then counted as failed for that run, not dropped.
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "libsim/conventions.hpp"
+#include "libsim/imo_criteria.hpp"
 #include "libsim/manoeuvres.hpp"
 #include "libsim/track_metrics.hpp"
 #include "libsim/vessel.hpp"
@@ -30,18 +30,19 @@ namespace libsim {
 /// What to run. Angles in radians, speeds in m/s at the vessel file's scale.
 struct ManoeuvreRequest {
   /// turning | zigzag | spiral (direct) | reverse-spiral | pullout | disturbance | stability |
-  /// imo (35 deg turning circles to both sides, or the gear's limit if smaller; 10/10 and
-  /// 20/20 zig-zags with the first rudder to either side; linear stability).
+  /// imo (35 deg turning circles to both sides from the neutral rudder, or up to the gear's
+  /// stop if nearer; 10/10 and 20/20 zig-zags with the first rudder to either side; linear
+  /// stability; and the IMO MSC.137(76) judgement as the run "imo_msc137_76").
   std::string kind = "turning";
   double speed = 0.0;         ///< approach speed [m/s] (> 0)
-  double rudder = 0.0;        ///< rudder or nozzle angle [rad] (> 0): turning, zig-zag, pull-out, largest spiral angle
+  double rudder = 0.0;        ///< rudder or nozzle angle [rad] (> 0) from the neutral one: turning, zig-zag, pull-out; largest spiral angle
   double heading = 0.0;       ///< zig-zag switching heading deviation [rad]; 0 means the rudder angle
   int side = 1;               ///< first rudder side: +1 starboard, -1 port
   int zigzag_switches = 5;    ///< rudder reversals of a zig-zag (as planing-simulate)
   /// Initial disturbance (vessel file's scale): added sway velocity [m/s], yaw rate [rad/s],
   /// heel and trim [rad].
   double disturb_v = 0.0, disturb_r = 0.0, disturb_phi = 0.0, disturb_theta = 0.0;
-  SimulationOptions options;
+  SimulationOptions options;  ///< as for a single run (approach, integrator, tolerances)
   /// Froude scaling of the outputs to full scale; empty: outputs at the vessel file's scale.
   std::optional<FroudeScaling> full_scale;
 };
@@ -77,27 +78,40 @@ std::vector<double> DirectSpiralRudderAngles(double rudder);
 /// steps of r_max / 12 (25 steps), r_max [rad/s] the steady rate of the full-rudder turn.
 std::vector<double> ReverseSpiralRates(double r_max);
 
-/// The manoeuvring criteria of IMO MSC.137(76), section 5.2, evaluated on the metrics of the
-/// IMO set (runs named as RunManoeuvreSet names them), with the ship length `length` [m] and
-/// the approach speed `speed` [m/s] at the scale of the metrics:
-///   advance <= 4.5 L and tactical diameter <= 5 L (35 deg turning circles, both sides);
-///   initial turning distance (10/10 zig-zag, execute to the first rudder reversal) <= 2.5 L;
-///   first overshoot of the 10/10 zig-zag <= 10 deg if L/V < 10 s, 20 deg if L/V >= 30 s,
-///   5 + 0.5 L/V deg in between; second overshoot <= 25 deg, 40 deg, 17.5 + 0.75 L/V deg;
-///   first overshoot of the 20/20 zig-zag <= 25 deg.
-/// A criterion whose metric is missing or not finite (a failed run) does not pass.
-struct ImoCriterion {
-  std::string name;   ///< e.g. "tactical_diameter_starboard_per_length"
-  double value = 0.0; ///< NaN when the metric is missing
-  double limit = 0.0;
-  bool pass = false;
-};
-/// `metric(run, name)` returns the value, or NaN when it is missing.
-std::vector<ImoCriterion> EvaluateImoCriteria(
-    const std::function<double(const std::string& run, const std::string& metric)>& metric, double length,
-    double speed);
+// ---------------------------------------------------------------------------------------
+// The numbers of metrics.json: one list per kind of run, which planing-simulate writes and
+// the uncertainty engine samples, so that the two can never name or scale a metric
+// differently. Text fields (a turn's direction, how its steady turn was found, what is not
+// modelled) stay with the tool.
 
-/// The names of the criteria EvaluateImoCriteria returns, in its order.
-std::vector<std::string> ImoCriterionNames();
+/// The numbers and true/false outcomes of one run, in the order metrics.json lists them.
+struct NamedMetrics {
+  std::vector<std::pair<std::string, double>> numbers;
+  std::vector<std::pair<std::string, bool>> flags;
+};
+
+/// A turning circle: approach speed, execute time, neutral and turning rudder, advance,
+/// transfer, tactical diameter (also per length), times to 90 and 180 deg, distance to 10 deg,
+/// the steady turn (deviation, diameter, speed, speed loss, rate of turn, drift, heel, trim,
+/// sinkage) and the largest heel; metrics the vessel cannot produce (NotModelledReason) are
+/// left out. Flag: steady_state_reached.
+NamedMetrics TurningCircleNamedMetrics(const TurningCircleMetrics& m, const ApproachState& approach,
+                                       const Vessel& vessel, const std::optional<FroudeScaling>& full_scale);
+/// A zig-zag: rudder and switching heading, approach speed, execute time, neutral rudder,
+/// initial turning times and distance, overshoots and check-yaw times, period.
+NamedMetrics ZigZagNamedMetrics(const ZigZagMetrics& m, const ApproachState& approach, double length,
+                                const std::optional<FroudeScaling>& full_scale);
+/// Linear straight-line stability: the state linearised about (neutral rudder, drift, speed),
+/// the largest real part, C [N^2 s^2] and C', Nomoto K and T. Flag: straight_line_stable.
+NamedMetrics StabilityNamedMetrics(const StraightLineStability& st, const std::optional<FroudeScaling>& full_scale);
+/// A pull-out: steady and residual rates of turn. Flag: returns_to_straight.
+NamedMetrics PullOutNamedMetrics(const PullOutMetrics& m, const std::optional<FroudeScaling>& full_scale);
+/// An initial disturbance: final rate of turn, sway, heel, trim change, heading change.
+/// Flag: returns_to_equilibrium.
+NamedMetrics DisturbanceNamedMetrics(const DisturbanceMetrics& m, const std::optional<FroudeScaling>& full_scale);
+
+/// The IMO set's judgement as a run of the study ("imo_msc137_76"): per criterion its value
+/// and its limit ("<criterion>_limit"), and L_over_V_s; flags "<criterion>_pass" and all_pass.
+NamedMetrics ImoNamedMetrics(const ImoAssessment& assessment);
 
 }  // namespace libsim
