@@ -175,12 +175,17 @@ UncertaintySummary SummariseStudy(const StudyResults& r) {
         d.first_order_std = kNaN;
         d.first_order_note = "no first-order estimate: the difference runs of " + missing + " failed or lack the metric";
       }
+      const double rounding = kConstantToRounding * std::max(1.0, std::abs(d.central));
+      d.constant = missing.empty() && !(d.std > rounding) && !(d.first_order_std > rounding);
+      if (d.constant) d.first_order_note = "constant over the samples to rounding: no comparison";
       // Sensitivity.
       MetricSensitivity sens;
       sens.run = d.run;
       sens.metric = d.metric;
       sens.first_order_variance = missing.empty() ? d.first_order_std * d.first_order_std : kNaN;
-      if (missing.empty()) {
+      if (!missing.empty()) sens.note = d.first_order_note;
+      if (d.constant) sens.note = "constant over the samples to rounding: no parameter matters";
+      if (missing.empty() && !d.constant) {
         const Eigen::VectorXd c = r.covariance * g;
         const double var = g.dot(c);
         for (std::size_t i = 0; i < P; ++i) {
@@ -418,10 +423,11 @@ std::string DistributionJson(const StudyResults& r, const UncertaintySummary& s)
   }
   for (const auto& d : s.metrics) {
     Json first{{"mean", Number(d.central)}, {"std", Number(d.first_order_std)}};
-    first["std_difference_percent"] = Number(100.0 * (d.std - d.first_order_std) / d.first_order_std);
-    first["std_difference_sampling_errors"] = Number((d.std - d.first_order_std) / d.std_sampling_error);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    first["std_difference_percent"] = Number(d.constant ? nan : 100.0 * (d.std - d.first_order_std) / d.first_order_std);
+    first["std_difference_sampling_errors"] = Number(d.constant ? nan : (d.std - d.first_order_std) / d.std_sampling_error);
     first["mean_difference"] = Number(d.mean - d.central);
-    first["mean_difference_sampling_errors"] = Number((d.mean - d.central) / d.mean_sampling_error);
+    first["mean_difference_sampling_errors"] = Number(d.constant ? nan : (d.mean - d.central) / d.mean_sampling_error);
     if (!d.first_order_note.empty()) first["note"] = d.first_order_note;
     manoeuvres[d.run]["metrics"][d.metric] = Json{{"central", Number(d.central)},
                                                   {"mean", Number(d.mean)},
@@ -483,7 +489,9 @@ std::string SensitivityJson(const StudyResults& r, const UncertaintySummary& s) 
                         {"gradient", Number(e.gradient)},
                         {"parameter_std", Number(e.parameter_std)}});
     }
-    manoeuvres[m.run][m.metric] = {{"first_order_std", Number(std::sqrt(m.first_order_variance))}, {"ranked", ranked}};
+    Json entry{{"first_order_std", Number(std::sqrt(m.first_order_variance))}, {"ranked", ranked}};
+    if (!m.note.empty()) entry["note"] = m.note;
+    manoeuvres[m.run][m.metric] = entry;
   }
   j["manoeuvres"] = manoeuvres;
   return j.dump(2) + "\n";
@@ -542,7 +550,8 @@ std::string ReportMarkdown(const StudyResults& r, const UncertaintySummary& s) {
     }
     md << "| " << d.metric << " | " << Format(d.central) << " | " << Format(d.mean) << " | " << Format(d.std, 3) << " | "
        << Format(d.p05) << " to " << Format(d.p95) << " | " << Format(d.first_order_std, 3) << " | "
-       << Format((d.std - d.first_order_std) / d.std_sampling_error, 2) << " | " << d.failed_samples << " |\n";
+       << (d.constant ? std::string("constant") : Format((d.std - d.first_order_std) / d.std_sampling_error, 2)) << " | "
+       << d.failed_samples << " |\n";
   }
   if (!s.flags.empty()) {
     md << "\n## Outcomes\n\n| run | outcome | central | probability |\n|---|---|---|---|\n";

@@ -150,6 +150,9 @@ struct MetricDistribution {
   /// First order; NaN (with the reason in first_order_note) when a difference run failed.
   double first_order_std = 0.0;
   std::string first_order_note;
+  /// Both standard deviations at the level of rounding (kConstantToRounding): a metric that
+  /// does not depend on the parameters (a commanded angle, say); no comparison is made.
+  bool constant = false;
   std::vector<double> gradient;  ///< d metric / d parameter, per parameter
 };
 
@@ -180,6 +183,7 @@ struct SensitivityEntry {
 struct MetricSensitivity {
   std::string run, metric;
   double first_order_variance = 0.0;
+  std::string note;                      ///< why the ranking is empty (constant metric, failed differences)
   std::vector<SensitivityEntry> ranked;  ///< by |share|, largest first
 };
 
@@ -197,6 +201,12 @@ struct UncertaintySummary {
   std::vector<SampleFailure> failures;          ///< every failed run of every sample
   std::vector<std::pair<std::string, std::string>> difference_run_failures;  ///< (parameter, reason)
 };
+
+/// A metric is constant to rounding when its Monte Carlo and first-order standard deviations
+/// are both at most this fraction of max(1, |central value|) in the metric's unit: some
+/// thousand times the rounding of a double, and far below any physical variation of a metric
+/// in SI units, degrees or lengths.
+inline constexpr double kConstantToRounding = 1e-10;
 
 /// Throws InputError when the results are not complete (a shard alone).
 UncertaintySummary SummariseStudy(const StudyResults& results);
