@@ -5,6 +5,7 @@ add_library(libsim STATIC
   src/integrator.cpp
   src/svg_plot.cpp
   src/errors.cpp
+  src/input_limits.cpp
   src/table_io.cpp
   src/hydro_model.cpp
   src/rigid_body.cpp

@@ -14,6 +14,7 @@
 
 #include "libsim/conventions.hpp"
 #include "libsim/errors.hpp"
+#include "libsim/input_limits.hpp"
 #include "libsim/table_io.hpp"
 #include "libsim/yaml_reader.hpp"
 
@@ -182,17 +183,13 @@ const std::vector<std::string> kRunTableColumns = {
     "run_id", "test", "U_mps", "draught_m", "trim_deg", "heel_deg", "drift_deg", "sway_amp_m",
     "yaw_amp_deg", "freq_radps", "rudder_deg", "file"};
 
-// Quoted text for a message, cut so that one message stays one readable line. Appended
-// piecewise: g++ 12 raises a false -Wrestrict on "'" + std::string.
-std::string ShownText(std::string_view text) {
-  constexpr std::size_t kMaxShown = 200;
-  std::string shown;
-  shown += '\'';
-  shown.append(text.substr(0, kMaxShown));
-  if (text.size() > kMaxShown) shown += "...";
-  shown += '\'';
-  return shown;
+// Quoted text for a message, escaped and cut so that one message stays one safe line.
+std::string ShownText(std::string_view text, std::size_t max_bytes = libsim::kMaxQuotedBytes) {
+  return libsim::QuoteForMessage(text, max_bytes);
 }
+
+// Paths are shown whole (escaped): they are the user's folder plus a name from the file.
+constexpr std::size_t kMaxShownPath = 4096;
 
 // A cell value for a message, as the shortest text that reads back to it.
 std::string Shown(double value) {
@@ -244,6 +241,10 @@ void ReadRunTable(const std::string& folder, const SignConventionOverrides& over
   if (table.rows() == 0) {
     throw InputError(LocatedMessage(path, table.header_line, "", "at least one run after the header",
                                     "no data rows"));
+  }
+  if (const std::size_t limit = libsim::CurrentInputLimits().campaign_runs; table.rows() > limit) {
+    throw InputError(LocatedMessage(path, table.line_numbers[limit], "", "at most " + std::to_string(limit) + " runs",
+                                    std::to_string(table.rows()) + "; " + libsim::LimitHint("campaign_runs")));
   }
   const auto& run_ids = table.TextColumn("run_id");
   const auto& tests = table.TextColumn("test");
@@ -323,8 +324,12 @@ void ReadRunTable(const std::string& folder, const SignConventionOverrides& over
     }
     const std::string stored = ExistingRunFile(folder, run.file);
     if (stored.empty()) {
+      const std::string named = (fs::path(folder) / run.file).string();
+      std::error_code ignored;
       fail("file", "an existing run file (as named or with .gz appended)",
-           ShownText((fs::path(folder) / run.file).string()) + ", which does not exist");
+           ShownText(named, kMaxShownPath) + (fs::is_directory(named, ignored) ? ", which is a directory, not a file"
+                               : fs::exists(named, ignored)     ? ", which is not a regular file"
+                                                                : ", which does not exist"));
     }
     const std::string stored_key = fs::path(stored).lexically_normal().string();
 

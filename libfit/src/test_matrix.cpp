@@ -1,9 +1,11 @@
 #include "libfit/test_matrix.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "libsim/conventions.hpp"
+#include "libsim/input_limits.hpp"
 #include "libsim/vessel_io.hpp"
 #include "libsim/yaml_reader.hpp"
 
@@ -69,6 +71,13 @@ TestMatrix LoadTestMatrix(const std::string& path) {
     fa.max_acceleration = m.Positive("max_acceleration_mps2", fa.max_acceleration);
     fa.end_margin = m.NonNegative("end_margin_m", fa.end_margin);
     fa.sampling_rate = m.Positive("sampling_rate_Hz", fa.sampling_rate);
+    const double rate_limit = libsim::CurrentInputLimits().sampling_rate_hz;
+    if (fa.sampling_rate > rate_limit) {
+      char expected[64], got[64];
+      std::snprintf(expected, sizeof expected, "a sampling rate of at most %g Hz", rate_limit);
+      std::snprintf(got, sizeof got, "%g Hz", fa.sampling_rate);
+      reader.Fail(m.Get("sampling_rate_Hz", ""), expected, std::string(got) + "; " + libsim::LimitHint("sampling_rate_Hz"));
+    }
   }
   if (const Field* f = root.Find("noise")) {
     const Mapping m(reader, *f, {"force_white_N", "moment_white_Nm", "force_low_frequency_N", "moment_low_frequency_Nm",
@@ -105,6 +114,10 @@ TestMatrix LoadTestMatrix(const std::string& path) {
   std::vector<std::string> family_keys = condition_keys;
   family_keys.insert(family_keys.end(), {"test", "periods", "exclude"});
   int counter = 0;
+  const libsim::InputLimits& limits = libsim::CurrentInputLimits();
+  // Runs planned so far, counted before exclusions and before anything is allocated: the
+  // lists of a family multiply, so five lists of 200 values would be 3.2e11 runs.
+  double planned = 0.0;
   for (const Field& item : reader.Items(matrix, "a list of run families")) {
     const Mapping fam(reader, item, family_keys);
     TestKind kind;
@@ -143,6 +156,18 @@ TestMatrix LoadTestMatrix(const std::string& path) {
         if (const Field* f = fam.Find(key)) reader.Fail(*f, "no oscillation keys in a static family");
       }
     }
+    const double combinations = static_cast<double>(speeds.size()) * static_cast<double>(draughts.size()) *
+                                static_cast<double>(trims.size()) * static_cast<double>(heels.size()) *
+                                static_cast<double>(drifts.size()) * static_cast<double>(rudders.size()) *
+                                static_cast<double>(amplitudes.size()) * static_cast<double>(frequencies.size());
+    if (planned + combinations > static_cast<double>(limits.matrix_runs)) {
+      char got[160];
+      std::snprintf(got, sizeof got, "a family of %.4g runs (the product of its lists) after %.0f runs before it",
+                    combinations, planned);
+      reader.Fail(item, "at most " + std::to_string(limits.matrix_runs) + " runs in the whole matrix",
+                  std::string(got) + "; " + libsim::LimitHint("matrix_runs"));
+    }
+    planned += combinations;
     // Excluded combinations: each entry a mapping of condition keys to single values.
     std::vector<std::vector<std::pair<std::string, double>>> excluded;
     if (const Field* ex = fam.Find("exclude")) {
@@ -197,6 +222,19 @@ TestMatrix LoadTestMatrix(const std::string& path) {
                   }
   }
   if (spec.runs.empty()) reader.Fail(matrix, "at least one run");
+  // What the matrix will cost to record, before anything is simulated.
+  double samples = 0.0;
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
+    samples += std::floor(RunDuration(spec, i) * spec.facility.sampling_rate) + 1.0;
+  }
+  if (!(samples <= limits.matrix_samples)) {
+    char text[200];
+    std::snprintf(text, sizeof text, "%.4g samples (%zu runs at %g Hz)", samples, spec.runs.size(),
+                  spec.facility.sampling_rate);
+    char expected[96];
+    std::snprintf(expected, sizeof expected, "a matrix that records at most %.4g samples in all", limits.matrix_samples);
+    reader.Fail(matrix, expected, std::string(text) + "; " + libsim::LimitHint("matrix_samples"));
+  }
   return out;
 }
 

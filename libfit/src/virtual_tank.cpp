@@ -1,7 +1,5 @@
 #include "libfit/virtual_tank.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -169,16 +167,30 @@ double BasinLengthNeeded(const VirtualTankSpec& spec, std::size_t i) {
   return spec.runs[i].speed * (tl.ramp_time + tl.record_time) + 2.0 * spec.facility.end_margin;
 }
 
-RunRecord SimulateTankRun(const libsim::Vessel& vessel, const VirtualTankSpec& spec, std::size_t i,
-                          std::mt19937_64& rng) {
+double RunDuration(const VirtualTankSpec& spec, std::size_t i) {
+  const Timeline tl = TimelineOf(spec, i);
+  return 2.0 * tl.ramp_time + tl.record_time;
+}
+
+namespace {
+
+void CheckFitsBasin(const VirtualTankSpec& spec, std::size_t i) {
   const RunSpec& run = spec.runs.at(i);
   const double needed = BasinLengthNeeded(spec, i);
-  if (needed > spec.facility.length) {
+  if (!(needed <= spec.facility.length)) {
     throw libsim::InputError("run " + run.run_id + ": expected a run that fits the " + std::to_string(spec.facility.length) +
                              " m basin, got one that needs " + std::to_string(needed) +
                              " m (run-up, record and run-out at " + std::to_string(run.speed) +
                              " m/s); use fewer periods or a higher frequency");
   }
+}
+
+}  // namespace
+
+RunRecord SimulateTankRun(const libsim::Vessel& vessel, const VirtualTankSpec& spec, std::size_t i,
+                          std::mt19937_64& rng) {
+  const RunSpec& run = spec.runs.at(i);
+  CheckFitsBasin(spec, i);
   const Timeline tl = TimelineOf(spec, i);
   const double dt = 1.0 / spec.facility.sampling_rate;
   const double duration = 2.0 * tl.ramp_time + tl.record_time;
@@ -271,7 +283,7 @@ void WriteVirtualCampaign(const libsim::Vessel& vessel, const VirtualTankSpec& s
     throw libsim::InputError("virtual tank: expected one period count per run, got " + std::to_string(spec.periods.size()) +
                              " for " + std::to_string(spec.runs.size()) + " runs");
   }
-  for (std::size_t i = 0; i < spec.runs.size(); ++i) BasinLengthNeeded(spec, i);
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) CheckFitsBasin(spec, i);
   spec.info.synthetic = true;
   spec.info.generator = VirtualTankGenerator();
   spec.info.seed = spec.seed;
@@ -291,31 +303,20 @@ void WriteVirtualCampaign(const libsim::Vessel& vessel, const VirtualTankSpec& s
   }
   if (spec.info.effects_outside_model.empty()) spec.info.effects_outside_model.push_back("none");
   const fs::path target(folder);
-  const fs::path staging = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging);
-  fs::create_directories(staging / "runs");
-  try {
-    for (std::size_t i = 0; i < spec.runs.size(); ++i) {
-      // One generator per run, derived from the seed and the run's place in the matrix, so a
-      // run's noise does not depend on which runs came before it.
-      std::mt19937_64 rng(spec.seed + 0x9E3779B97F4A7C15ULL * (i + 1));
-      const RunRecord rec = SimulateTankRun(vessel, spec, i, rng);
-      spec.runs[i].file = "runs/" + spec.runs[i].run_id + ".csv.gz";
-      libsim::WriteFileAtomically((staging / spec.runs[i].file).string(),
-                                  libsim::GzipCompress(RunRecordCsv(rec, spec.noise.force_resolution,
-                                                                    spec.noise.moment_resolution)));
-      if (progress) progress(i + 1, spec.runs.size());
-    }
-    libsim::WriteFileAtomically((staging / "runs.csv").string(), RunTableCsv(spec.runs));
-    libsim::WriteFileAtomically((staging / "campaign.yaml").string(), CampaignYaml(spec.info));
-  } catch (...) {
-    fs::remove_all(staging);
-    throw;
+  fs::create_directories(target / "runs");
+  for (std::size_t i = 0; i < spec.runs.size(); ++i) {
+    // One generator per run, derived from the seed and the run's place in the matrix, so a
+    // run's noise does not depend on which runs came before it.
+    std::mt19937_64 rng(spec.seed + 0x9E3779B97F4A7C15ULL * (i + 1));
+    const RunRecord rec = SimulateTankRun(vessel, spec, i, rng);
+    spec.runs[i].file = "runs/" + spec.runs[i].run_id + ".csv.gz";
+    libsim::WriteFileAtomically((target / spec.runs[i].file).string(),
+                                libsim::GzipCompress(RunRecordCsv(rec, spec.noise.force_resolution,
+                                                                  spec.noise.moment_resolution)));
+    if (progress) progress(i + 1, spec.runs.size());
   }
-  const fs::path old = target.parent_path() / (target.filename().string() + ".old-" + std::to_string(::getpid()));
-  if (fs::exists(target)) fs::rename(target, old);
-  fs::rename(staging, target);
-  fs::remove_all(old);
+  libsim::WriteFileAtomically((target / "runs.csv").string(), RunTableCsv(spec.runs));
+  libsim::WriteFileAtomically((target / "campaign.yaml").string(), CampaignYaml(spec.info));
 }
 
 }  // namespace libfit

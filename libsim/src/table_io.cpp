@@ -1,8 +1,10 @@
 #include "libsim/table_io.hpp"
 
 #include "libsim/errors.hpp"
+#include "libsim/input_limits.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -12,6 +14,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -20,10 +23,6 @@
 
 namespace libsim {
 namespace {
-
-// Longest cell or header text quoted in a message; beyond it the text is cut and marked, so
-// a corrupt file with a megabyte-long line still gives a one-line message.
-constexpr std::size_t kMaxQuotedLength = 200;
 
 // Read and write in chunks this size; large enough that system-call overhead is negligible.
 constexpr std::size_t kChunkBytes = 1 << 16;
@@ -34,11 +33,9 @@ constexpr int kTemporaryNameAttempts = 100;
 
 std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
 
-std::string Quoted(std::string_view text) {
-  if (text.size() <= kMaxQuotedLength) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, kMaxQuotedLength)) + "...' (" +
-         std::to_string(text.size()) + " characters)";
-}
+// Cell or header text in a message: escaped and cut (errors.hpp), so that a corrupt file
+// with control bytes or a megabyte-long line still gives one safe line.
+std::string Quoted(std::string_view text) { return QuoteForMessage(text); }
 
 std::string Join(const std::vector<std::string>& items, std::string_view separator) {
   std::string joined;
@@ -64,9 +61,36 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 
 bool HasGzipSuffix(const std::string& path) { return EndsWith(path, ".gz"); }
 
-std::string ReadPlainFile(const std::string& path) {
+std::string Mebibytes(std::size_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+  return text;
+}
+
+[[noreturn]] void ThrowTooLarge(const std::string& path, std::size_t max_bytes, const std::string& limit_name,
+                                const std::string& found) {
+  throw InputError(path + ": expected at most " + Mebibytes(max_bytes) + " of content, got " + found + "; " +
+                   LimitHint(limit_name));
+}
+
+// Opening refuses a directory by name: read(2) on one fails only later with a bare EISDIR.
+void RequireNotDirectory(const std::string& path, int fd) {
+  struct stat status {};
+  if (::fstat(fd, &status) == 0 && S_ISDIR(status.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": cannot open: expected a file, got a directory");
+  }
+}
+
+std::string ReadPlainFile(const std::string& path, std::size_t max_bytes, const std::string& limit_name) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(path + ": cannot open: " + ErrnoText(errno));
+  RequireNotDirectory(path, fd);
+  struct stat status {};
+  if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && static_cast<std::size_t>(status.st_size) > max_bytes) {
+    ::close(fd);
+    ThrowTooLarge(path, max_bytes, limit_name, "a file of " + Mebibytes(static_cast<std::size_t>(status.st_size)));
+  }
   std::string content;
   std::string chunk(kChunkBytes, '\0');
   while (true) {
@@ -78,13 +102,24 @@ std::string ReadPlainFile(const std::string& path) {
       throw InputError(path + ": cannot read: " + ErrnoText(error));
     }
     if (count == 0) break;
+    // A device or a pipe has no size to check beforehand; its content is bounded as it comes.
+    if (content.size() + static_cast<std::size_t>(count) > max_bytes) {
+      ::close(fd);
+      ThrowTooLarge(path, max_bytes, limit_name, "more");
+    }
     content.append(chunk.data(), static_cast<std::size_t>(count));
   }
   ::close(fd);
   return content;
 }
 
-std::string ReadGzipFile(const std::string& path) {
+std::string ReadGzipFile(const std::string& path, std::size_t max_bytes, const std::string& limit_name) {
+  {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(path + ": cannot open: " + ErrnoText(errno));
+    RequireNotDirectory(path, fd);
+    ::close(fd);
+  }
   errno = 0;
   gzFile file = gzopen(path.c_str(), "rb");
   if (file == nullptr) {
@@ -97,6 +132,12 @@ std::string ReadGzipFile(const std::string& path) {
   while (true) {
     const int count = gzread(file, chunk.data(), static_cast<unsigned>(chunk.size()));
     if (count <= 0) break;
+    // A small file may unpack to gigabytes: the bound applies to the decompressed content,
+    // checked before it is appended.
+    if (content.size() + static_cast<std::size_t>(count) > max_bytes) {
+      gzclose_r(file);
+      ThrowTooLarge(path, max_bytes, limit_name, "more after decompression");
+    }
     content.append(chunk.data(), static_cast<std::size_t>(count));
   }
   // gzread reports a truncated stream only through gzerror (Z_BUF_ERROR, "unexpected end of
@@ -176,19 +217,8 @@ std::optional<SplitError> SplitFields(std::string_view line, std::vector<std::st
 }
 
 // A finite double from the whole of `cell` (surrounding blanks allowed), or nothing.
-// std::from_chars is locale independent and correctly rounded; it accepts "nan" and "inf",
-// which the finiteness check rejects, and reports overflow as result_out_of_range.
-std::optional<double> ParseFiniteNumber(std::string_view cell) {
-  cell = TrimBlanks(cell);
-  if (!cell.empty() && cell.front() == '+') {
-    cell.remove_prefix(1);
-    if (!cell.empty() && (cell.front() == '+' || cell.front() == '-')) return std::nullopt;
-  }
-  double value = 0.0;
-  const char* const end = cell.data() + cell.size();
-  const auto [stop, status] = std::from_chars(cell.data(), end, value);
-  if (status != std::errc() || stop != end || !std::isfinite(value)) return std::nullopt;
-  return value;
+std::optional<double> ParseCell(std::string_view cell, NumberProblem* problem) {
+  return ParseFiniteNumber(TrimBlanks(cell), problem);
 }
 
 std::string FieldLabel(std::size_t index) { return "field " + std::to_string(index + 1); }
@@ -241,8 +271,61 @@ const std::vector<std::string>& NumericTable::TextColumn(const std::string& name
                                   "only the columns " + Quoted(Join(columns, ","))));
 }
 
+std::optional<double> ParseFiniteNumber(std::string_view text, NumberProblem* problem) {
+  NumberProblem ignored = NumberProblem::kNone;
+  NumberProblem& why = problem != nullptr ? *problem : ignored;
+  why = NumberProblem::kNotANumber;
+  if (!text.empty() && text.front() == '+') {
+    text.remove_prefix(1);
+    if (!text.empty() && (text.front() == '+' || text.front() == '-')) return std::nullopt;
+  }
+  // std::from_chars is locale independent and correctly rounded; it accepts "nan" and "inf",
+  // which the finiteness check rejects, and reports both overflow and underflow as
+  // result_out_of_range, told apart below by the decimal exponent.
+  double value = 0.0;
+  const char* const end = text.data() + text.size();
+  const auto [stop, status] = std::from_chars(text.data(), end, value);
+  if (status == std::errc::result_out_of_range && stop == end) {
+    const std::size_t e = text.find_first_of("eE");
+    double mantissa = 0.0;
+    long exponent = 0;
+    std::from_chars(text.data(), text.data() + (e == std::string_view::npos ? text.size() : e), mantissa);
+    if (e != std::string_view::npos) {
+      std::string_view digits = text.substr(e + 1);
+      if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+      const auto parsed = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
+      // An exponent too long for a long is far beyond either end of the range: its sign says which.
+      if (parsed.ec == std::errc::result_out_of_range) exponent = digits.front() == '-' ? -100000 : 100000;
+    }
+    const double magnitude = std::log10(std::abs(mantissa)) + static_cast<double>(exponent);
+    why = magnitude > 0.0 ? NumberProblem::kOverflow : NumberProblem::kUnderflow;
+    return std::nullopt;
+  }
+  if (status != std::errc() || stop != end) return std::nullopt;
+  if (!std::isfinite(value)) {
+    why = NumberProblem::kNotFinite;
+    return std::nullopt;
+  }
+  why = NumberProblem::kNone;
+  return value;
+}
+
+std::pair<std::string, std::string> DescribeNumberProblem(std::string_view text, NumberProblem problem) {
+  constexpr const char* kRange =
+      "a number within the range of a double (a magnitude of at most 1.8e308 and, unless 0, at least 4.9e-324)";
+  if (problem == NumberProblem::kOverflow) return {kRange, Quoted(text) + ", which overflows"};
+  if (problem == NumberProblem::kUnderflow) {
+    return {kRange, Quoted(text) + ", which underflows (write 0 if zero is meant)"};
+  }
+  return {"a finite number", Quoted(text)};
+}
+
 std::string ReadTextFile(const std::string& path) {
-  return HasGzipSuffix(path) ? ReadGzipFile(path) : ReadPlainFile(path);
+  return ReadTextFile(path, CurrentInputLimits().file_bytes, "file_mb");
+}
+
+std::string ReadTextFile(const std::string& path, std::size_t max_bytes, const std::string& limit_name) {
+  return HasGzipSuffix(path) ? ReadGzipFile(path, max_bytes, limit_name) : ReadPlainFile(path, max_bytes, limit_name);
 }
 
 NumericTable ReadNumericCsv(const std::string& path, const CsvReadOptions& options) {
@@ -253,6 +336,7 @@ NumericTable ReadNumericCsv(const std::string& path, const CsvReadOptions& optio
 
   NumericTable table;
   table.path = path;
+  const std::size_t row_limit = CurrentInputLimits().table_rows;
   bool have_header = false;
   // Per header field, where its cells go; exactly one of the two is set.
   std::vector<std::vector<double>*> numeric_cells;
@@ -329,6 +413,10 @@ NumericTable ReadNumericCsv(const std::string& path, const CsvReadOptions& optio
       continue;
     }
 
+    if (table.line_numbers.size() >= row_limit) {
+      throw InputError(LocatedMessage(path, line_number, "", "at most " + std::to_string(row_limit) + " data rows",
+                                      "more; " + LimitHint("table_rows")));
+    }
     if (fields.size() != table.columns.size()) {
       throw InputError(LocatedMessage(
           path, line_number, "",
@@ -341,10 +429,11 @@ NumericTable ReadNumericCsv(const std::string& path, const CsvReadOptions& optio
         text_cells[i]->push_back(std::move(fields[i]));
         continue;
       }
-      const auto value = ParseFiniteNumber(fields[i]);
+      NumberProblem problem = NumberProblem::kNone;
+      const auto value = ParseCell(fields[i], &problem);
       if (!value) {
-        throw InputError(LocatedMessage(path, line_number, table.columns[i], "a finite number",
-                                        Quoted(fields[i])));
+        const auto [expected, got] = DescribeNumberProblem(TrimBlanks(fields[i]), problem);
+        throw InputError(LocatedMessage(path, line_number, table.columns[i], expected, got));
       }
       numeric_cells[i]->push_back(*value);
     }
@@ -388,7 +477,7 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
   const fs::path target(path);
   const std::string name = target.filename().string();
   if (name.empty() || name == "." || name == "..") {
-    throw InputError(path + ": cannot write: the path names a directory, not a file");
+    throw WriteError(path + ": cannot write: the path names a directory, not a file");
   }
   // The temporary file lives beside the target: rename is atomic only within one file system.
   const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
@@ -399,19 +488,19 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
     temporary = (directory / ("." + name + ".tmp-" + UniqueTemporarySuffix())).string();
     fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) {
-      throw InputError(path + ": cannot write: " + ErrnoText(errno) +
+      throw WriteError(path + ": cannot write: " + ErrnoText(errno) +
                        " (creating a temporary file in '" + directory.string() + "')");
     }
   }
   if (fd < 0) {
-    throw InputError(path + ": cannot write: no unused temporary file name in '" +
+    throw WriteError(path + ": cannot write: no unused temporary file name in '" +
                      directory.string() + "'");
   }
 
   const auto fail = [&](int error, const std::string& step) {
     if (fd >= 0) ::close(fd);
     ::unlink(temporary.c_str());
-    throw InputError(path + ": cannot write: " + ErrnoText(error) + " (" + step + ")");
+    throw WriteError(path + ": cannot write: " + ErrnoText(error) + " (" + step + ")");
   };
 
   const char* data = content.data();

@@ -7,6 +7,7 @@
 
 #include "libsim/conventions.hpp"
 #include "libsim/errors.hpp"
+#include "libsim/input_limits.hpp"
 #include "libsim/table_io.hpp"
 #include "libsim/yaml_reader.hpp"
 
@@ -22,9 +23,14 @@ Track ReadMarinFreeRunning(const std::string& path) {
   int line_number = 0;
   std::vector<std::array<double, 11>> rows;
   std::vector<int> row_lines;
+  const std::size_t row_limit = CurrentInputLimits().table_rows;
   while (std::getline(in, line)) {
     ++line_number;
     if (line_number <= 2) continue;  // title lines
+    if (rows.size() >= row_limit) {
+      throw InputError(LocatedMessage(path, line_number, "", "at most " + std::to_string(row_limit) + " data rows",
+                                      "more; " + LimitHint("table_rows")));
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::istringstream fields(line);
@@ -33,14 +39,15 @@ Track ReadMarinFreeRunning(const std::string& path) {
     int column = 0;
     while (fields >> cell) {
       if (column >= 11) {
-        throw InputError(LocatedMessage(path, line_number, "", "11 columns", "more ('" + cell + "')"));
+        throw InputError(LocatedMessage(path, line_number, "", "11 columns", "more (" + QuoteForMessage(cell) + ")"));
       }
-      double value = 0.0;
-      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-      if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(value)) {
-        throw InputError(LocatedMessage(path, line_number, kColumns[column], "a finite number", "'" + cell + "'"));
+      NumberProblem problem = NumberProblem::kNone;
+      const auto value = ParseFiniteNumber(cell, &problem);
+      if (!value) {
+        const auto [expected, got] = DescribeNumberProblem(cell, problem);
+        throw InputError(LocatedMessage(path, line_number, kColumns[column], expected, got));
       }
-      row[column++] = value;
+      row[column++] = *value;
     }
     if (column != 11) {
       throw InputError(LocatedMessage(path, line_number, "", "11 columns", std::to_string(column)));
@@ -154,13 +161,72 @@ TrialSummary ReadTrialSummary(const std::string& path) {
   if (t.rudder == 0.0) reader.Fail(rudder, "a non-zero rudder angle");
   if (t.manoeuvre == "zigzag") t.heading = DegToRad(reader.Positive(m.Get("heading_deg", "the switching heading")));
   const Mapping metrics(reader, root.Get("metrics", "the measured metrics"));
+  const std::vector<std::string> known = TrialMetricNames(t.manoeuvre);
   for (const Field& entry : metrics.entries()) {
+    const std::string name = entry.key_node.Scalar();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      yaml::Fail(path, yaml::PositionOf(entry.key_node.Mark()), entry.key,
+                 "a metric of the " + t.manoeuvre + " (" + yaml::JoinNames(known, ", ") + ")",
+                 "unknown metric " + yaml::Quoted(name) + yaml::Suggestion(name, known));
+    }
     const Mapping value(reader, entry, {"value", "uncertainty"});
-    t.metrics.push_back({entry.key_node.Scalar(), reader.Number(value.Get("value", "the measured value")),
+    const Field& number = value.Get("value", "the measured value");
+    const double measured = reader.Number(number);
+    const bool magnitude = name.ends_with("_m") || name.ends_with("_s");
+    if (magnitude && !(measured > 0.0)) reader.Fail(number, "a positive " + std::string(name.ends_with("_m") ? "length" : "time"));
+    if (name.rfind("overshoot_", 0) == 0 && measured < 0.0) reader.Fail(number, "an overshoot angle >= 0");
+    if (name.ends_with("_percent") && !(measured >= 0.0 && measured <= 100.0)) reader.Fail(number, "a percentage in [0, 100]");
+    t.metrics.push_back({name, measured,
                          reader.NonNegative(value.Get("uncertainty", "its uncertainty (one standard deviation)"))});
   }
   if (t.metrics.empty()) reader.Fail(root.Get("metrics", ""), "at least one metric");
   return t;
+}
+
+std::vector<std::string> TrialMetricNames(const std::string& manoeuvre) {
+  // The names the simulation produces, taken from the functions that produce them with every
+  // optional metric present, so the two lists cannot drift apart.
+  std::vector<std::pair<std::string, double>> values;
+  if (manoeuvre == "turning") {
+    TurningCircleMetrics m;
+    m.steady_turning_diameter_m = m.steady_speed_mps = m.speed_loss_fraction = m.steady_rate_of_turn_degps =
+        m.steady_drift_deg = m.steady_heel_deg = m.steady_trim_deg = m.steady_sinkage_m = 1.0;
+    values = TurningMetricValues(m, 1.0, 1.0);
+  } else if (manoeuvre == "zigzag") {
+    ZigZagMetrics m;
+    constexpr std::size_t kManyOvershoots = 8;
+    m.overshoot_deg.assign(kManyOvershoots, 1.0);
+    m.time_to_check_yaw_s.assign(kManyOvershoots, 1.0);
+    m.switch_times_s.assign(kManyOvershoots, 1.0);
+    m.period_s = 1.0;
+    values = ZigZagMetricValues(m, 1.0);
+  }
+  std::vector<std::string> names;
+  for (const auto& [name, value] : values) names.push_back(name);
+  return names;
+}
+
+void RequireZigZagTrack(const Track& track, double execute_time, const std::string& what) {
+  std::size_t i0 = 0;
+  while (i0 + 1 < track.size() && track.t[i0 + 1] <= execute_time) ++i0;
+  const double neutral = track.delta.empty() ? 0.0 : track.delta[i0];
+  double largest = 0.0;
+  for (std::size_t i = i0; i < track.size(); ++i) largest = std::max(largest, std::abs(track.delta[i] - neutral));
+  const double threshold = 0.5 * largest;
+  int side = 0, reversals = 0;
+  for (std::size_t i = i0; i < track.size() && threshold > 0.0; ++i) {
+    const double d = track.delta[i] - neutral;
+    const int now = d > threshold ? 1 : d < -threshold ? -1 : 0;
+    if (now != 0 && side != 0 && now != side) ++reversals;
+    if (now != 0) side = now;
+  }
+  constexpr int kZigZagReversals = 2;
+  if (reversals < kZigZagReversals) {
+    throw InputError(what + ": expected a zig-zag (the rudder reversed at least " + std::to_string(kZigZagReversals) +
+                     " times after the execute at t = " + std::to_string(execute_time) + " s), got a track whose rudder " +
+                     (reversals == 0 ? "stays on one side" : "reverses only once") +
+                     "; a turning circle is compared with --manoeuvre turning");
+  }
 }
 
 }  // namespace libsim

@@ -1,5 +1,7 @@
 #include "libsim/yaml_reader.hpp"
 
+#include "libsim/input_limits.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,14 +73,13 @@ YAML::Node LoadSingleDocument(const std::string& text, const std::string& path, 
 std::string ReadWholeFile(const std::string& path, const std::string& what) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
+    const bool exists = std::filesystem::exists(path, error);
     Fail(path, {}, "cannot open", "a readable " + what,
-         std::filesystem::exists(path, error) ? "something that is not a regular file" : "no such file");
+         !exists ? "no such file"
+         : std::filesystem::is_directory(path, error) ? "a directory"
+                                                      : "something that is not a regular file");
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (!in || in.bad()) Fail(path, {}, "cannot open", "a readable " + what, "a read error");
-  return content.str();
+  return ReadTextFile(path, CurrentInputLimits().yaml_bytes, "yaml_mb");
 }
 
 }  // namespace libsim::yaml

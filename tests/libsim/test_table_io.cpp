@@ -87,6 +87,16 @@ std::string InputErrorMessage(Action&& action) {
   return "<no InputError thrown>";
 }
 
+template <typename Action>
+std::string WriteErrorMessage(Action&& action) {
+  try {
+    action();
+  } catch (const WriteError& error) {
+    return error.what();
+  }
+  return "<no WriteError thrown>";
+}
+
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream content;
@@ -216,8 +226,13 @@ TEST_F(TableIoTest, EveryMalformedFileGivesALocatedMessage) {
       {"decimal comma", header + "1,\"2,5\",x\n", R"(bad\.csv:2: U_mps: expected a finite number, got '2,5'$)", text_test},
       {"hexadecimal", header + "1,0x10,x\n", R"(bad\.csv:2: U_mps: expected a finite number, got '0x10'$)", text_test},
       {"double sign", header + "1,+-2,x\n", R"(bad\.csv:2: U_mps: expected a finite number, got '\+-2'$)", text_test},
-      {"overflow", header + "1,1e999,x\n", R"(bad\.csv:2: U_mps: expected a finite number, got '1e999'$)", text_test},
-      {"underflow", header + "1,1e-400,x\n", R"(bad\.csv:2: U_mps: expected a finite number, got '1e-400'$)", text_test},
+      // Beyond a double's range the message says so, not "not a finite number".
+      {"overflow", header + "1,1e999,x\n",
+       R"(bad\.csv:2: U_mps: expected a number within the range of a double \(.*\), got '1e999', which overflows$)", text_test},
+      {"underflow", header + "1,1e-400,x\n",
+       R"(bad\.csv:2: U_mps: expected a number within the range of a double \(.*\), got '1e-400', which underflows)", text_test},
+      {"underflow just below the smallest subnormal", header + "1,4.9e-325,x\n",
+       R"(bad\.csv:2: U_mps: expected a number within the range of a double .*'4\.9e-325', which underflows)", text_test},
       {"first column", header + "x,1,y\n", R"(bad\.csv:2: t_s: expected a finite number, got 'x'$)", text_test},
       {"text column not declared", header + good_row, R"(bad\.csv:2: test: expected a finite number, got 'static_drift'$)"},
       {"line numbers count skipped lines", "# note\n\n" + header + "\n# x\n1,2,\n",
@@ -256,7 +271,7 @@ TEST_F(TableIoTest, EveryMalformedFileGivesALocatedMessage) {
 TEST_F(TableIoTest, LongCellsAreCutInMessages) {
   const std::string path = Write("bad.csv", "x_m\n" + std::string(5000, '7') + "q\n");
   const std::string message = InputErrorMessage([&] { ReadNumericCsv(path); });
-  EXPECT_THAT(message, ContainsRegex(R"(bad\.csv:2: x_m: expected a finite number, got '7+\.\.\.' \(5001 characters\)$)"));
+  EXPECT_THAT(message, ContainsRegex(R"(bad\.csv:2: x_m: expected a finite number, got '7{80}\.\.\.' \(5001 bytes\)$)"));
   EXPECT_LT(message.size(), 400u);
 }
 
@@ -267,7 +282,7 @@ TEST_F(TableIoTest, MissingOrUnreadableFilesNameTheReason) {
   EXPECT_THAT(InputErrorMessage([&] { ReadTextFile(missing + ".gz"); }),
               ContainsRegex(R"(absent\.csv\.gz: cannot open: No such file or directory$)"));
   EXPECT_THAT(InputErrorMessage([&] { ReadTextFile(directory_.string()); }),
-              ContainsRegex(R"(: cannot read: Is a directory$)"));
+              ContainsRegex(R"(: cannot open: expected a file, got a directory$)"));
 }
 
 TEST_F(TableIoTest, ColumnLookupNamesTheFileAndTheColumn) {
@@ -342,7 +357,7 @@ TEST_F(TableIoTest, AtomicWriteReplacesAndLeavesNoTemporaryFile) {
 
 TEST_F(TableIoTest, AtomicWriteIntoMissingDirectoryThrowsAndLeavesNothing) {
   const std::string path = PathOf("no_such_dir/out.csv");
-  EXPECT_THAT(InputErrorMessage([&] { WriteFileAtomically(path, "t_s\n0\n"); }),
+  EXPECT_THAT(WriteErrorMessage([&] { WriteFileAtomically(path, "t_s\n0\n"); }),
               ContainsRegex(R"(no_such_dir/out\.csv: cannot write: No such file or directory)"));
   EXPECT_FALSE(fs::exists(PathOf("no_such_dir")));
   EXPECT_TRUE(Entries().empty());
@@ -352,7 +367,7 @@ TEST_F(TableIoTest, FailedRenameLeavesNoTemporaryFileAndTheTargetIntact) {
   // A directory in the way of the target: the temporary file is written, the rename fails.
   fs::create_directory(PathOf("out.csv"));
   Write("out.csv/keep.txt", "kept");
-  EXPECT_THAT(InputErrorMessage([&] { WriteFileAtomically(PathOf("out.csv"), "t_s\n"); }),
+  EXPECT_THAT(WriteErrorMessage([&] { WriteFileAtomically(PathOf("out.csv"), "t_s\n"); }),
               ContainsRegex(R"(out\.csv: cannot write: .+ \(renaming the temporary file\)$)"));
   EXPECT_THAT(Entries(), ElementsAre("out.csv"));
   EXPECT_EQ(Slurp(PathOf("out.csv/keep.txt")), "kept");

@@ -91,9 +91,16 @@ RunRecord SimulateTankRun(const libsim::Vessel& vessel, const VirtualTankSpec& s
 /// Length of basin a run needs [m] (run-up, record, run-out), for planning a matrix.
 double BasinLengthNeeded(const VirtualTankSpec& spec, std::size_t run_index);
 
+/// Duration of a run's record [s]: run-up, the part at steady speed and run-out. The record
+/// holds floor(duration * sampling rate) + 1 samples.
+double RunDuration(const VirtualTankSpec& spec, std::size_t run_index);
+
 /// Runs the whole campaign and writes it into `folder` (campaign.yaml, runs.csv,
-/// runs/<run_id>.csv.gz), completely or not at all: it is built in a sibling temporary
-/// folder that replaces `folder` at the end. `progress` (may be empty) is called after each run.
+/// runs/<run_id>.csv.gz), creating the folder if needed; every file is written completely or
+/// not at all, and nothing else in the folder is touched. The tools write into the staging
+/// folder of their output writer (tools/common/output_folder.hpp), so that the whole campaign
+/// appears at once or not at all. Every run is checked against the basin before the first
+/// is simulated. `progress` (may be empty) is called after each run.
 void WriteVirtualCampaign(const libsim::Vessel& vessel, const VirtualTankSpec& spec, const std::string& folder,
                           const std::function<void(std::size_t done, std::size_t total)>& progress);
 

@@ -11,8 +11,10 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace libsim {
@@ -67,9 +69,31 @@ struct NumericTable {
 ///    independent, correctly rounded) with an optional leading '+'; the whole cell must be
 ///    consumed. Empty cells, "nan", "inf" and values that overflow or underflow a double
 ///    are errors.
+/// Cell text in messages is escaped and cut (QuoteForMessage). At most
+/// CurrentInputLimits().table_rows data rows are read (input_limits.hpp); the file's content
+/// is bounded as in ReadTextFile.
 /// Throws InputError: "path: cannot open: <reason>" when the file cannot be read, otherwise
 /// LocatedMessage(path, line, column, expected, "'cell text'").
 NumericTable ReadNumericCsv(const std::string& path, const CsvReadOptions& options = {});
+
+/// Why a text is not a finite number.
+enum class NumberProblem {
+  kNone,
+  kNotANumber,  ///< not decimal notation, or text left over after the number
+  kNotFinite,   ///< "nan", "inf" or "infinity"
+  kOverflow,    ///< a magnitude beyond the largest double (about 1.8e308)
+  kUnderflow,   ///< a non-zero magnitude below the smallest double (about 4.9e-324)
+};
+
+/// The whole of `text` as one finite decimal number: std::from_chars (locale independent,
+/// correctly rounded) with an optional leading '+'; no surrounding blanks. On failure returns
+/// nothing and sets *problem (when not null) to the reason.
+std::optional<double> ParseFiniteNumber(std::string_view text, NumberProblem* problem = nullptr);
+
+/// The "expected" and "got" parts of a located message about `text`, which failed to parse
+/// with `problem`: "a finite number" and the quoted text, or for a value out of a double's
+/// range "a number within the range of a double (...)" and "'1e999', which overflows".
+std::pair<std::string, std::string> DescribeNumberProblem(std::string_view text, NumberProblem problem);
 
 /// Unit suffixes of the toolkit's files: _s, _m, _mps, _mps2, _deg, _degps, _rad, _radps,
 /// _radps2, _N, _Nm, _kg, _kgm2, _kn, _Hz, _rpm. Suffixes are case-sensitive (_N newton).
@@ -83,16 +107,23 @@ void RequireUnitSuffix(const NumericTable& table, const std::vector<std::string>
                        const std::vector<std::string>& dimensionless_names);
 
 /// The whole content of a file, decompressed when the name ends in ".gz". Throws InputError
-/// "path: cannot open: <reason>" or "path: cannot read: <reason>" (a truncated or corrupt
-/// .gz file is a read error).
+/// "path: cannot open: <reason>" (also for a directory) or "path: cannot read: <reason>" (a
+/// truncated or corrupt .gz file is a read error). A content beyond
+/// CurrentInputLimits().file_bytes (after decompression) is refused before it is held in
+/// memory, with a message naming the file and the limit `file_mb`.
 std::string ReadTextFile(const std::string& path);
+
+/// The same with an explicit bound on the content [bytes], reported under `limit_name`
+/// (input_limits.hpp), e.g. the YAML readers' yaml_mb.
+std::string ReadTextFile(const std::string& path, std::size_t max_bytes, const std::string& limit_name);
 
 /// Writes `content` to `path` so that the file is either complete or untouched: the bytes go
 /// to a new temporary file in the same directory, which is flushed to disk (fsync), closed
 /// and renamed over `path` (rename is atomic on POSIX file systems). The new file gets mode
 /// 0666 minus the umask; an existing file at `path` is replaced, a symbolic link at `path`
-/// is replaced by the file rather than followed. Throws InputError "path: cannot write:
-/// <reason>" on failure (e.g. the directory does not exist) and leaves no temporary file.
+/// is replaced by the file rather than followed. Throws WriteError "path: cannot write:
+/// <reason> (<step>)" on failure (the directory does not exist, the disk is full, a file size
+/// limit is reached) and leaves no temporary file.
 void WriteFileAtomically(const std::string& path, std::string_view content);
 
 /// gzip (RFC 1952) of `content` at compression level 9 with a header that carries no file

@@ -19,6 +19,7 @@ namespace libsim {
 ///    starboard turns to starboard).
 /// Angles are converted to radians. Throws InputError with file:line: column for a
 /// malformed row.
+/// At most CurrentInputLimits().table_rows data rows (input_limits.hpp).
 Track ReadMarinFreeRunning(const std::string& path);
 
 /// Reads a measured track as CSV with units in the column names: t_s, x_m, y_m (earth, x
@@ -35,6 +36,10 @@ Track ReadTrackCsv(const std::string& path, double max_gap_factor = 5.0);
 ///   ship: {Lpp_m: 15.10}
 ///   manoeuvre: {type: turning, speed_kn: 20, rudder_deg: 19}     # rudder > 0 to starboard
 ///   metrics: {steady_turning_diameter_m: {value: 150, uncertainty: 20}, ...}
+/// A metric's name must be one that the simulation's metrics carry for that manoeuvre
+/// (TurningMetricValues, ZigZagMetricValues; a misspelt name is an error with a "did you
+/// mean" hint, since it could never be compared). Lengths (`_m`), times (`_s`) and the period
+/// are > 0, overshoot angles >= 0, speed_loss_percent in [0, 100]; other angles any sign.
 struct TrialSummary {
   std::string name, source;
   double ship_length = 0.0;     ///< [m]
@@ -46,5 +51,14 @@ struct TrialSummary {
   std::vector<Metric> metrics;  ///< names as in the simulation tool's metrics.json
 };
 TrialSummary ReadTrialSummary(const std::string& path);
+
+/// Metric names a trial summary may give for `manoeuvre` ("turning" or "zigzag").
+std::vector<std::string> TrialMetricNames(const std::string& manoeuvre);
+
+/// Checks that a measured track is a zig-zag: after the execute at `execute_time` the rudder
+/// reverses at least twice (it crosses from beyond half its largest excursion on one side to
+/// beyond half of it on the other). A turning circle, whose rudder stays on one side, is
+/// refused with an InputError naming `what` (the file) and suggesting --manoeuvre turning.
+void RequireZigZagTrack(const Track& track, double execute_time, const std::string& what);
 
 }  // namespace libsim

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "libsim/errors.hpp"
+#include "libsim/table_io.hpp"
 
 namespace libsim::yaml {
 
@@ -44,12 +45,12 @@ inline Position PositionOf(const YAML::Mark& mark) {
   throw InputError(LocatedMessage(path, position.line, column, expected, got));
 }
 
-// Quoted scalar text for a message, shortened so that one message stays one line.
+// Quoted scalar text for a message: its first line only, escaped and cut (errors.hpp), so
+// that one message stays one safe line.
 inline std::string Quoted(const std::string& text) {
-  constexpr std::size_t kMaxShown = 60;
-  std::string shown = text.substr(0, std::min(text.find('\n'), kMaxShown));
-  if (shown.size() < text.size()) shown += "...";
-  return "'" + shown + "'";
+  const std::size_t newline = text.find('\n');
+  if (newline == std::string::npos) return QuoteForMessage(text);
+  return QuoteForMessage(std::string_view(text).substr(0, newline)) + " (first of several lines)";
 }
 
 // What a node holds, for the "got" part of a message.
@@ -112,6 +113,16 @@ inline std::string Suggestion(const std::string& word, const std::vector<std::st
   return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
 
+// What a whole document holds, without quoting it: a file given in the wrong place (a
+// system file named as a vessel file) must not have its content copied into the message.
+inline std::string DescribeDocument(const YAML::Node& node) {
+  if (node.IsScalar()) {
+    return "a single text of " + std::to_string(node.Scalar().size()) + " bytes instead of keys and values";
+  }
+  if (node.IsSequence()) return "a sequence of " + std::to_string(node.size()) + " items instead of keys and values";
+  return Describe(node);
+}
+
 // ---------------------------------------------------------------------------------------
 // Typed access to nodes, each failure located.
 
@@ -135,7 +146,9 @@ class Reader {
   const std::string& path() const { return path_; }
 
   [[noreturn]] void Fail(const Field& field, const std::string& expected) const {
-    yaml::Fail(path_, field.Where(), field.key, expected, Describe(field.value));
+    const bool document = field.key.empty() && !field.key_node.IsDefined();
+    yaml::Fail(path_, field.Where(), field.key, expected,
+               document ? DescribeDocument(field.value) : Describe(field.value));
   }
   [[noreturn]] void Fail(const Field& field, const std::string& expected,
                          const std::string& got) const {
@@ -148,18 +161,21 @@ class Reader {
   }
 
   // A finite number in plain decimal or exponent notation (the YAML 1.2 core schema
-  // without .inf and .nan, which no vessel value may take).
+  // without .inf and .nan, which no vessel value may take). A value beyond the range of a
+  // double is reported as such (it overflows or underflows), not as "not a number".
   double Number(const Field& field, const std::string& expected = "a number") const {
     if (!field.value.IsScalar()) Fail(field, expected);
-    std::string_view text = field.value.Scalar();
-    if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-    double value = 0.0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
-        !std::isfinite(value)) {
+    const std::string& text = field.value.Scalar();
+    NumberProblem problem = NumberProblem::kNone;
+    const auto value = ParseFiniteNumber(text, &problem);
+    if (!value) {
+      if (problem == NumberProblem::kOverflow || problem == NumberProblem::kUnderflow) {
+        const auto [range, got] = DescribeNumberProblem(text, problem);
+        Fail(field, expected + " (" + range + ")", got);
+      }
       Fail(field, expected);
     }
-    return value;
+    return *value;
   }
   double Positive(const Field& field) const {
     const double value = Number(field, "a positive number");
