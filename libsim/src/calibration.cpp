@@ -3,6 +3,7 @@
 #include <nlopt.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "libsim/errors.hpp"
@@ -32,6 +33,8 @@ CalibrationResult Calibrate(const Vessel& vessel, const std::vector<CalibrationP
   }
   for (const auto& p : parameters) {
     GetVesselParameter(vessel, p.name);  // unknown names throw here
+    Vessel probe = vessel;
+    for (const double bound : {p.lower, p.upper}) SetVesselParameter(&probe, p.name, bound);  // and impossible bounds
     if (!(p.lower < p.upper) || p.initial < p.lower || p.initial > p.upper) {
       throw InputError("calibration parameter " + p.name + ": expected lower < upper and the initial value within, got [" +
                        std::to_string(p.lower) + ", " + std::to_string(p.upper) + "] and " + std::to_string(p.initial));
@@ -56,11 +59,35 @@ CalibrationResult Calibrate(const Vessel& vessel, const std::vector<CalibrationP
     return out;
   };
   CalibrationResult result;
+  auto describe = [&](const std::vector<double>& x) {
+    std::string text;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      char value[40];
+      std::snprintf(value, sizeof value, "%.6g", x[j]);
+      text += (j ? ", " : "") + parameters[j].name + " = " + value;
+    }
+    return text;
+  };
+  std::vector<double> best_x;
+  double best_s = 0.0;
   auto mismatch = [&](const std::vector<double>& x) {
     ++result.evaluations;
-    const auto m = metrics_at(x);
+    std::vector<double> m;
+    try {
+      m = metrics_at(x);
+    } catch (const NumericalError& e) {
+      ++result.failed_evaluations;
+      if (result.first_failure.empty()) result.first_failure = describe(x) + ": " + e.what();
+      return kFailedSimulationMismatch * static_cast<double>(targets.size());
+    }
     double s = 0.0;
     for (std::size_t i = 0; i < targets.size(); ++i) s += std::pow((m[i] - targets[i].value) / targets[i].uncertainty, 2);
+    // The best point is kept here: when NLopt stops by an exception (round-off on the flat
+    // plateau of failed simulations), the vector it leaves is its last trial, not its best.
+    if (best_x.empty() || s < best_s) {
+      best_x = x;
+      best_s = s;
+    }
     return s;
   };
   // Parameters are scaled to [0, 1] over their bounds so that one trust region fits all.
@@ -98,9 +125,15 @@ CalibrationResult Calibrate(const Vessel& vessel, const std::vector<CalibrationP
   } catch (const std::exception& e) {
     result.termination = std::string("NLopt failed: ") + e.what();
   }
-  result.values = unscale(z);
-  result.mismatch = best;
-  result.simulated = metrics_at(result.values);
+  result.values = best_x.empty() ? unscale(z) : best_x;
+  result.mismatch = best_x.empty() ? best : best_s;
+  try {
+    result.simulated = metrics_at(result.values);
+  } catch (const NumericalError& e) {
+    throw NumericalError("calibration: the best point found (" + describe(result.values) + ") fails to simulate (" +
+                         e.what() + "); " + std::to_string(result.failed_evaluations) + " of " +
+                         std::to_string(result.evaluations) + " simulations failed, the first at " + result.first_failure);
+  }
   // Sensitivities by central differences over 1 % of each range.
   for (std::size_t i = 0; i < targets.size(); ++i) result.sensitivity.emplace_back(n, 0.0);
   for (std::size_t j = 0; j < n; ++j) {
@@ -108,7 +141,15 @@ CalibrationResult Calibrate(const Vessel& vessel, const std::vector<CalibrationP
     std::vector<double> up = result.values, down = result.values;
     up[j] = std::min(parameters[j].upper, up[j] + h);
     down[j] = std::max(parameters[j].lower, down[j] - h);
-    const auto mu = metrics_at(up), md = metrics_at(down);
+    // A side that fails to simulate leaves the sensitivity undefined (NaN), not the result.
+    std::vector<double> mu, md;
+    try {
+      mu = metrics_at(up);
+      md = metrics_at(down);
+    } catch (const NumericalError&) {
+      for (std::size_t i = 0; i < targets.size(); ++i) result.sensitivity[i][j] = std::nan("");
+      continue;
+    }
     for (std::size_t i = 0; i < targets.size(); ++i) {
       result.sensitivity[i][j] = (mu[i] - md[i]) / (up[j] - down[j]) * range / targets[i].uncertainty;
     }

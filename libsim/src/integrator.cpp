@@ -462,7 +462,13 @@ double StartingStep(const CheckedRightHandSide& f, double t0, const VectorXd& x0
   h0 = std::min(h0, h_max);
   const VectorXd x1 = x0 + h0 * f0;
   VectorXd f1;
-  f(t0 + h0, x1, f1);
+  try {
+    f(t0 + h0, x1, f1);
+  } catch (const NumericalError&) {
+    // The trial point already leaves the region where f is defined: start far shorter and
+    // let the error control find the step.
+    return std::min(1e-3 * h0, h_max);
+  }
   const double d2 = ScaledRmsNorm(f1 - f0, x0, x0, options) / h0;
   const double d_max = std::max(d1, d2);
   // h1 makes h1^(p+1) max(d1, d2) = 0.01; a vanishing estimate gives max(1e-6, 1e-3 h0).
@@ -556,6 +562,7 @@ IntegrationResult IntegrateAdaptive(const RightHandSide& f, double t0, const Vec
                                         : StartingStep(rhs, t0, x0, k[0], h_max, options);
   double previous_error = kMinPreviousError;
   bool previous_rejected = false;
+  std::string non_finite_trial;  // message of a trial step that met a non-finite value, since the last accepted step
 
   while (true) {
     if (result.accepted_steps + result.rejected_steps >= options.max_steps) {
@@ -570,6 +577,10 @@ IntegrationResult IntegrateAdaptive(const RightHandSide& f, double t0, const Vec
     if (last) {
       h = t_final - t;
     } else if (h < options.min_step || kStepUnderflowFactor * h <= std::abs(t) * kEpsilon) {
+      if (!non_finite_trial.empty()) {
+        throw NumericalError(non_finite_trial + "; steps down to " + Format(h) +
+                             " s did not avoid it (the model diverged or produced an undefined value)");
+      }
       throw NumericalError(std::string(kCaller) + ": step size " + Format(h) +
                            " at t = " + Format(t) + " is below min_step = " +
                            Format(options.min_step) + " or the resolution of t; state = " +
@@ -577,12 +588,25 @@ IntegrationResult IntegrateAdaptive(const RightHandSide& f, double t0, const Vec
                            " (a singularity, a discontinuity in f, or a tolerance too tight)");
     }
 
-    DopriStep(rhs, t, x, h, k, stage, x_new, &local_error);
+    // A stage of a trial step may leave the region where f is defined (a step far too long
+    // for a stiff or fast-diverging model): that step is rejected like one with a large
+    // error. Only when steps shrunk to min_step still meet it is it a failure, reported with
+    // the first such trial's message.
+    try {
+      DopriStep(rhs, t, x, h, k, stage, x_new, &local_error);
+    } catch (const NumericalError& e) {
+      ++result.rejected_steps;
+      previous_rejected = true;
+      if (non_finite_trial.empty()) non_finite_trial = e.what();
+      h *= kMinStepRatio;
+      continue;
+    }
     const double err = ScaledRmsNorm(local_error, x, x_new, options);
     const double err_power = std::pow(err, kAlpha);
 
     if (err <= 1.0) {
       ++result.accepted_steps;
+      non_finite_trial.clear();
       const double t_new = last ? t_final : t + h;
       dense.Build(t, h, x, x_new, k);
       if (output.AfterStep(t, t_new, x_new, dense)) {

@@ -17,14 +17,80 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-std::string DescribeState(double t, const Vector12& x) {
+std::string DescribeState(const Vector12& x) {
   std::ostringstream s;
   s.precision(4);
-  s << "t = " << t << " s: x " << x(0) << " m, y " << x(1) << " m, z " << x(2) << " m, phi "
+  s << "x " << x(0) << " m, y " << x(1) << " m, z " << x(2) << " m, phi "
     << RadToDeg(x(3)) << " deg, theta " << RadToDeg(x(4)) << " deg, psi " << RadToDeg(x(5))
     << " deg, u " << x(6) << ", v " << x(7) << ", w " << x(8) << " m/s, p " << RadToDeg(x(9))
     << ", q " << RadToDeg(x(10)) << ", r " << RadToDeg(x(11)) << " deg/s";
   return s.str();
+}
+
+// Limits beyond which a run is taken to have diverged. Angles: a heel of 80 deg is a capsize
+// for any craft the toolkit models, a trim of 60 deg a pitch-pole. Velocities: five times the
+// speed scale in any body direction; angular rates: 20 times the rate scale, a rate at which
+// the craft would turn on a circle of a tenth of its length (a hard-over turn reaches about
+// one). The scales are the approach speed U and U/L, but at least 0.1 sqrt(g L) and
+// sqrt(g/L): a slow craft still heaves and pitches at its natural frequencies, of order
+// sqrt(g/L), which must not read as a divergence.
+constexpr double kCapsizeHeel = DegToRad(80.0);
+constexpr double kPitchPoleTrim = DegToRad(60.0);
+constexpr double kRunawaySpeedFactor = 5.0;
+constexpr double kRunawayRateFactor = 20.0;
+constexpr double kSlowestSpeedScale = 0.1;  // times sqrt(g L)
+
+// A failure the runner itself detected (a divergence, a stall): its message is complete and
+// is passed on as it is.
+class RunFailure : public NumericalError {
+ public:
+  using NumericalError::NumericalError;
+};
+
+// One quantity of the state checked against its divergence limit.
+struct DivergenceCheck {
+  int component;       // index into the state
+  double limit;        // in SI
+  const char* what;    // "the heel phi"
+  const char* unit;    // for the message, with its conversion from SI
+  double to_unit;
+  const char* limit_text;
+  const char* hint;
+};
+
+std::vector<DivergenceCheck> DivergenceChecks(double approach_speed, double length) {
+  const double speed = std::max(approach_speed, kSlowestSpeedScale * std::sqrt(kGravity * length));
+  const double rate = kRunawayRateFactor * std::max(approach_speed, std::sqrt(kGravity * length)) / length;
+  const double to_deg = RadToDeg(1.0);
+  return {
+      {3, kCapsizeHeel, "the heel phi", "deg", to_deg, "80 deg, a capsize", "check GM, the roll damping and the K terms"},
+      {4, kPitchPoleTrim, "the trim theta", "deg", to_deg, "60 deg", "check the M terms and the longitudinal restoring"},
+      {6, kRunawaySpeedFactor * speed, "the surge velocity u", "m/s", 1.0, "5 times the approach speed",
+       "check resistance and thrust (the X terms and the propulsion)"},
+      {7, kRunawaySpeedFactor * speed, "the sway velocity v", "m/s", 1.0, "5 times the approach speed",
+       "check the sway and yaw terms (Yv, Yr, Nv, Nr and their nonlinear terms)"},
+      {8, kRunawaySpeedFactor * speed, "the heave velocity w", "m/s", 1.0, "5 times the approach speed",
+       "check the Z and M terms, the heave restoring and damping"},
+      {9, rate, "the roll rate p", "deg/s", to_deg, "20 max(U, sqrt(g L)) / L",
+       "check the roll damping (kappa_roll), GM and the K terms; a very large damping or restoring makes the "
+       "equations too stiff for the integrator"},
+      {10, rate, "the pitch rate q", "deg/s", to_deg, "20 max(U, sqrt(g L)) / L",
+       "check the pitch damping (kappa_pitch), GM_L and the M terms"},
+      {11, rate, "the yaw rate r", "deg/s", to_deg, "20 max(U, sqrt(g L)) / L", "check the yaw damping (Nr) and the N terms"},
+  };
+}
+
+// Largest ratio of a checked quantity to its limit (>= 1: diverged) and which one.
+double DivergenceRatio(const std::vector<DivergenceCheck>& checks, const Eigen::VectorXd& x, std::size_t* which) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    const double ratio = std::abs(x(checks[k].component)) / checks[k].limit;
+    if (ratio > largest || k == 0) {
+      largest = ratio;
+      if (which != nullptr) *which = k;
+    }
+  }
+  return largest;
 }
 
 // A rudder angle may exceed the gear's limit by rounding only.
@@ -90,6 +156,7 @@ class Runner {
     x_(0) = x_(1) = x_(5) = 0.0;
     t_ = 0.0;
     t_start_ = 0.0;
+    settling_ = false;
     recording_ = true;
     Record(t_, x_);
     Run(options.approach_record_time > 0.0 ? options.approach_record_time : 2.0 * time_scale, {});
@@ -182,28 +249,69 @@ class Runner {
   void set_recording(bool on) { recording_ = on; }
 
  private:
+  // Integrates to t_end or the first of `events`. Divergence is watched by one more event,
+  // on accepted steps only (a stage of a step that the error control rejects may hold any
+  // value), and located at the instant the first quantity crosses its limit.
   IntegrationResult Segment(double t_end, const std::vector<EventFunction>& events) {
+    CheckDivergence(t_, x_);
     RightHandSide f = [this](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
       const Vector12 s = x;
-      CheckDivergence(t, s);
       dx = dynamics_.Derivative(s, DeltaAt(t));
       ++record_.rhs_evaluations;
     };
     Observer observe = [this](double t, const Eigen::VectorXd& x) {
       if (recording_) Record(t, x);
     };
+    std::vector<EventFunction> watched = events;
+    stall_steps_ = 0;
+    stall_from_ = t_;
+    watched.push_back({[this](double t, const Eigen::VectorXd& x) {
+                         CheckProgress(t, x);
+                         return DivergenceRatio(checks_, x, nullptr) - 1.0;
+                       },
+                       +1});
     const Eigen::VectorXd x0 = x_;
-    if (options_.method == SimulationOptions::Method::kFixedStepRk4) {
-      return IntegrateFixedStepRk4(f, t_, x0, t_end, rk4_step_, events, observe, output_interval_,
-                                   1e-10, 0.0);
+    IntegrationResult result;
+    try {
+      if (options_.method == SimulationOptions::Method::kFixedStepRk4) {
+        result = IntegrateFixedStepRk4(f, t_, x0, t_end, rk4_step_, watched, observe, output_interval_, 1e-10, 0.0);
+      } else {
+        AdaptiveOptions adaptive;
+        adaptive.relative_tolerance = options_.relative_tolerance;
+        adaptive.absolute_tolerance = options_.absolute_tolerance;
+        adaptive.output_interval = output_interval_;
+        adaptive.output_origin = 0.0;  // one uniform record grid across rudder and event segments
+        adaptive.max_step = 5.0 * output_interval_;
+        result = IntegrateAdaptive(f, t_, x0, t_end, watched, observe, adaptive);
+      }
+    } catch (const RunFailure&) {
+      throw;
+    } catch (const NumericalError& e) {
+      // The integrator names the instant and the state; the phase and a likely cause are
+      // added here.
+      throw NumericalError("simulation failed " + When(t_) + " or later: " + e.what() +
+                           "; in a simulation the likely cause is a coefficient so large that the motion it "
+                           "governs is far faster than the manoeuvre (a stiff system, e.g. a damping factor of "
+                           "1e6 or more) or a model that diverges");
     }
-    AdaptiveOptions adaptive;
-    adaptive.relative_tolerance = options_.relative_tolerance;
-    adaptive.absolute_tolerance = options_.absolute_tolerance;
-    adaptive.output_interval = output_interval_;
-    adaptive.output_origin = 0.0;  // one uniform record grid across rudder and event segments
-    adaptive.max_step = 5.0 * output_interval_;
-    return IntegrateAdaptive(f, t_, x0, t_end, events, observe, adaptive);
+    if (result.event == static_cast<int>(events.size())) {
+      CheckDivergence(result.t, Vector12(result.x), /*located=*/true);
+    }
+    return result;
+  }
+
+  // "while settling ...", "at t = ... s, ... s after the execute" for messages.
+  std::string When(double t) const {
+    std::ostringstream s;
+    s.precision(4);
+    if (settling_) {
+      s << "while settling at the approach speed of " << speed_ << " m/s, t = " << t << " s into the settling run";
+    } else if (t < record_.execute_time || record_.execute_time == 0.0) {
+      s << "at t = " << t << " s of the approach, before the execute";
+    } else {
+      s << "at t = " << t << " s, " << t - record_.execute_time << " s after the execute";
+    }
+    return s.str();
   }
 
   void Record(double t, const Eigen::VectorXd& x) {
@@ -256,18 +364,42 @@ class Runner {
     }
   }
 
-  void CheckDivergence(double t, const Vector12& x) const {
-    const char* hint = nullptr;
-    if (!x.allFinite()) {
-      hint = "the state is not finite (check the model's coefficients for a division by a small speed)";
-    } else if (std::abs(x(3)) > DegToRad(80.0)) {
-      hint = "the craft capsized (heel beyond 80 deg): check GM, roll damping and the K terms";
-    } else if (std::abs(x(4)) > DegToRad(60.0)) {
-      hint = "the trim ran away (beyond 60 deg): check the M terms and the longitudinal restoring";
-    } else if (x.segment<3>(6).norm() > 5.0 * speed_) {
-      hint = "the speed ran away (beyond 5 times the approach speed): check resistance and thrust";
+  // Called at every accepted step (the events are evaluated there). A well-posed manoeuvre
+  // takes a few steps per output interval; a model with a motion far faster than the
+  // manoeuvre (a stiff system) makes the explicit integrator crawl, and would run for hours
+  // before reaching max_steps. Over a window of kStallWindow steps, more than
+  // kStallStepsPerInterval steps per output interval on average is reported as such.
+  void CheckProgress(double t, const Eigen::VectorXd& x) {
+    constexpr long kStallWindow = 100'000;
+    constexpr double kStallStepsPerInterval = 1000.0;
+    if (++stall_steps_ < kStallWindow) return;
+    const double advanced = t - stall_from_;
+    if (advanced < static_cast<double>(kStallWindow) / kStallStepsPerInterval * output_interval_) {
+      std::ostringstream s;
+      s.precision(4);
+      s << "simulation stalled " << When(t) << ": " << kStallWindow << " integration steps advanced only " << advanced
+        << " s, against " << output_interval_ << " s between output samples (a normal run takes a few steps there); "
+        << "the equations are stiff: a coefficient makes one motion far faster than the manoeuvre (a damping factor of "
+        << "1e6, a term scaled 1e5 times); state: " << DescribeState(Vector12(x));
+      throw RunFailure(s.str());
     }
-    if (hint != nullptr) throw NumericalError("simulation diverged at " + DescribeState(t, x) + "; " + hint);
+    stall_steps_ = 0;
+    stall_from_ = t;
+  }
+
+  // Throws when a checked quantity of `x` is at or beyond its limit (`located`: the event
+  // put the state exactly on the limit).
+  void CheckDivergence(double t, const Vector12& x, bool located = false) const {
+    std::size_t which = 0;
+    const double ratio = DivergenceRatio(checks_, x, &which);
+    if (!located && !(ratio >= 1.0)) return;
+    const DivergenceCheck& c = checks_[which];
+    std::ostringstream s;
+    s.precision(4);
+    s << "simulation diverged " << When(t) << ": " << c.what << " reached " << x(c.component) * c.to_unit << " "
+      << c.unit << " (limit " << c.limit * c.to_unit << " " << c.unit << ", " << c.limit_text << ", at an approach speed of "
+      << speed_ << " m/s); state: " << DescribeState(x) << "; " << c.hint;
+    throw RunFailure(s.str());
   }
 
   const Vessel& vessel_;
@@ -283,6 +415,10 @@ class Runner {
   bool speed_imposed_ = true;
   bool locate_extrema_ = false;
   bool recording_ = true;
+  bool settling_ = true;
+  long stall_steps_ = 0;
+  double stall_from_ = 0.0;
+  std::vector<DivergenceCheck> checks_ = DivergenceChecks(speed_, vessel_.particulars.length);
   SimulationRecord record_;
 };
 

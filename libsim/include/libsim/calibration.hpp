@@ -8,6 +8,11 @@
 // simulation is not smooth everywhere (interpolated crossings), which is why no gradient is
 // used. A calibration with more parameters than trial metrics is refused: the data cannot
 // determine them.
+//
+// A parameter value at which the simulation fails (it diverges, or the craft does not turn)
+// is a point the calibration must be able to visit: it is scored as a failure,
+// S = kFailedSimulationMismatch per metric, and the search goes on. Only when the best
+// point found is itself a failure does Calibrate throw NumericalError.
 
 #include <string>
 #include <vector>
@@ -15,6 +20,11 @@
 #include "libsim/vessel.hpp"
 
 namespace libsim {
+
+/// Mismatch contribution of each metric at a parameter value whose simulation failed: as if
+/// every metric were 100 uncertainties off, worse than any simulation that ran unless the
+/// model misses the trial by more than that.
+inline constexpr double kFailedSimulationMismatch = 1e4;
 
 struct CalibrationParameter {
   std::string name;   ///< a vessel parameter name
@@ -46,10 +56,15 @@ struct CalibrationResult {
   std::vector<std::vector<double>> sensitivity;
   int evaluations = 0;
   std::string termination;
+  /// Simulations that failed (scored as failures) and the first failure: the parameter
+  /// values and the simulator's message.
+  int failed_evaluations = 0;
+  std::string first_failure;
 };
 
 /// Throws InputError for an unknown parameter or metric, bounds that do not hold the initial
-/// value, a non-positive uncertainty, or more parameters than targets.
+/// value or that the parameter cannot take (a negative area), a non-positive uncertainty, or
+/// more parameters than targets; NumericalError when the best point found failed to simulate.
 CalibrationResult Calibrate(const Vessel& vessel, const std::vector<CalibrationParameter>& parameters,
                             const std::vector<CalibrationTarget>& targets, const CalibrationManoeuvre& manoeuvre);
 
