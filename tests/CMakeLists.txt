@@ -110,7 +110,7 @@ planing_add_cli_test(cli.simulate.fitted_coefficients TOOL planing-simulate OUT 
   EXPECT_FILES ${tank_out}/stability/metrics.json)
 planing_add_cli_test(cli.fit.missing_campaign TOOL planing-fit OUT ${tank_out}/nofit CODE 2
   ARGS --campaign ${tank_out}/no_such_campaign --output ${tank_out}/nofit
-  STDERR_REGEX "no_such_campaign.*cannot open"
+  STDERR_REGEX "--campaign '[^']*no_such_campaign': expected a readable folder, got nothing at that path"
   ABSENT_FILES ${tank_out}/nofit/coefficients.yaml)
 planing_add_test(test_model233_campaign SOURCES validation/test_model233_campaign.cpp LIBS libfit LABEL validation)
 planing_add_test(test_hmri_kvlcc2 SOURCES validation/test_hmri_kvlcc2.cpp LIBS libfit GTest::gmock LABEL validation)

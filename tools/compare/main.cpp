@@ -13,6 +13,9 @@
 #include <sstream>
 #include <string>
 
+#include "common/exit_codes.hpp"
+#include "common/options.hpp"
+#include "common/output_folder.hpp"
 #include "libsim/calibration.hpp"
 #include "libsim/conventions.hpp"
 #include "libsim/errors.hpp"
@@ -24,10 +27,24 @@
 #include "libsim/vessel_parameters.hpp"
 
 namespace po = boost::program_options;
+namespace tools = planing::tools;
 using nlohmann::json;
 using namespace libsim;
 
 namespace {
+
+constexpr const char* kTool = "planing-compare";
+
+// Accepted flag values (exit 2 outside them): a full-scale ship 1 to 1000 times the model,
+// water from fresh to the densest brines, a zig-zag heading as in a manoeuvre file, an
+// uncertainty that is a fraction of the value.
+const tools::Range kScaleRange{1.0, 1000.0};
+const tools::Range kWaterDensityRange{900.0, 1300.0};
+const tools::Range kHeadingRange{0.0, 180.0, true, true};
+const tools::Range kUncertaintyPercentRange{0.0, 100.0, true, false};
+// A trial summary's ship length and the length compared with it name the same ship: they may
+// differ by the rounding of a published length (three significant digits, 0.5 %), not more.
+constexpr double kShipLengthAgreement = 0.01;
 
 struct Row {
   std::string name;
@@ -95,7 +112,9 @@ void CourseFrame(const Track& tr, double t_execute, double length_scale, std::ve
 }  // namespace
 
 int main(int argc, char** argv) {
+  tools::InstallInterruptHandling(kTool);
   try {
+    tools::CommonOptions common;
     std::string vessel_path, summary_path, track_path, format, manoeuvre, output;
     std::vector<std::string> calibrate;
     double track_uncertainty_percent = 2.0;
@@ -120,21 +139,37 @@ int main(int argc, char** argv) {
         "track-uncertainty-percent", po::value(&track_uncertainty_percent)->default_value(2.0),
         "uncertainty given to a measured track's metrics for the calibration [% of each value]")(
         "output", po::value(&output)->default_value("output/compare"), "output folder");
+    tools::AddCommonOptions(opts, &common);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, opts), vm);
     po::notify(vm);
     if (vm.count("help") || argc == 1) {
-      std::cout << opts << "\nExit codes: 0 done, 2 bad input, 3 numerical failure, 4 internal error.\n";
+      std::cout << opts << "\n" << tools::ExitCodeHelp();
       return 0;
     }
+    tools::ApplyCommonOptions(common);
     if (vessel_path.empty()) throw InputError("--vessel: expected a vessel file, got none");
     if (summary_path.empty() == track_path.empty()) {
       throw InputError("--trial-summary / --trial-track: expected exactly one of them, got " +
                        std::string(summary_path.empty() ? "neither" : "both"));
     }
+    tools::CheckInputFile("--vessel", vessel_path);
+    if (!summary_path.empty()) tools::CheckInputFile("--trial-summary", summary_path);
+    if (!track_path.empty()) tools::CheckInputFile("--trial-track", track_path);
+    if (vm.count("heading-deg")) tools::CheckRange("--heading-deg", heading_deg, kHeadingRange, "a switching heading", "deg");
+    if (vm.count("full-scale-rho-kgpm3")) {
+      tools::CheckRange("--full-scale-rho-kgpm3", rho_full, kWaterDensityRange, "a water density", "kg/m^3");
+    }
+    tools::CheckRange("--track-uncertainty-percent", track_uncertainty_percent, kUncertaintyPercentRange,
+                      "an uncertainty", "% of each metric");
     const Vessel vessel = LoadVesselFile(vessel_path);
     std::optional<FroudeScaling> scaling;
-    if (vm.count("full-scale-length-m")) scaling.emplace(full_length / vessel.particulars.length, vessel.particulars.rho, rho_full);
+    if (vm.count("full-scale-length-m")) {
+      const double L_model = vessel.particulars.length;
+      tools::CheckRange("--full-scale-length-m", full_length, {kScaleRange.lower * L_model, kScaleRange.upper * L_model},
+                        "a full-scale length", "m", "1 to 1000 times the vessel file's " + tools::FormatValue(L_model) + " m");
+      scaling.emplace(full_length / vessel.particulars.length, vessel.particulars.rho, rho_full);
+    }
     const double ls = scaling ? scaling->scale() : 1.0, ts = std::sqrt(ls);
 
     // The trial: its manoeuvre, speed, rudder and metrics.
@@ -148,6 +183,14 @@ int main(int argc, char** argv) {
     std::map<std::string, double> uncertainty;
     if (!summary_path.empty()) {
       const TrialSummary s = ReadTrialSummary(summary_path);
+      // The trial's ship is the ship compared: its length, or the vessel file's when unscaled.
+      const double compared = scaling ? full_length : vessel.particulars.length;
+      if (std::abs(s.ship_length - compared) > kShipLengthAgreement * s.ship_length) {
+        throw InputError(summary_path + ": ship.Lpp_m: expected the length of the ship compared, " +
+                         tools::FormatValue(compared) + " m (" +
+                         (scaling ? "--full-scale-length-m" : "the vessel file's Lpp_m; give --full-scale-length-m for a model") +
+                         ", within 1 %), got " + tools::FormatValue(s.ship_length) + " m");
+      }
       trial_name = s.name;
       kind = s.manoeuvre;
       speed = s.speed;
@@ -182,6 +225,7 @@ int main(int argc, char** argv) {
         trial_facts.note = m.steady_note;
         measured = TurningMetricValues(m, 1.0, 1.0);
       } else if (kind == "zigzag") {
+        RequireZigZagTrack(*measured_track, execute.time, track_path);
         // The rudder: the mean of the held rudder angles from the neutral one over the half
         // cycles (the simulation alternates one angle about its neutral rudder, while a trial's
         // excursions from its neutral differ from side to side by the neutral offset). The
@@ -220,8 +264,34 @@ int main(int argc, char** argv) {
       }
     }
     const double model_speed = scaling ? scaling->SpeedToModel(speed) : speed;
-    std::fprintf(stderr, "planing-compare: %s at %.2f kn, rudder %+.1f deg\n", kind.c_str(), MetresPerSecondToKnots(speed),
-                 RadToDeg(rudder));
+    // The calibration's parameters, each checked at its bounds, before any simulation.
+    std::vector<CalibrationParameter> parameters;
+    for (const auto& item : calibrate) {
+      const std::size_t eq = item.find('='), colon = item.find(':', eq == std::string::npos ? 0 : eq);
+      if (eq == std::string::npos || colon == std::string::npos) {
+        throw InputError("--calibrate: expected NAME=LOWER:UPPER, got " + QuoteForMessage(item));
+      }
+      CalibrationParameter p;
+      p.name = item.substr(0, eq);
+      const auto lower = ParseFiniteNumber(item.substr(eq + 1, colon - eq - 1));
+      const auto upper = ParseFiniteNumber(item.substr(colon + 1));
+      if (!lower || !upper || !(*lower < *upper)) {
+        throw InputError("--calibrate: expected NAME=LOWER:UPPER with finite numbers LOWER < UPPER, got " + QuoteForMessage(item));
+      }
+      p.lower = *lower;
+      p.upper = *upper;
+      for (const auto& other : parameters) {
+        if (other.name == p.name) throw InputError("--calibrate: expected each parameter once, got " + QuoteForMessage(p.name) + " twice");
+      }
+      p.initial = std::min(std::max(GetVesselParameter(vessel, p.name), p.lower), p.upper);
+      Vessel probe = vessel;
+      SetVesselParameter(&probe, p.name, p.lower);
+      SetVesselParameter(&probe, p.name, p.upper);
+      parameters.push_back(p);
+    }
+    tools::OutputFolder folder(output, kTool, {"--output", common.overwrite, {vessel_path, summary_path, track_path}});
+    tools::Progress("planing-compare: %s at %.2f kn, rudder %+.1f deg", kind.c_str(), MetresPerSecondToKnots(speed),
+                    RadToDeg(rudder));
 
     // The simulation, from the model's trimmed approach; a rudder from the neutral angle that
     // the model's gear cannot reach is limited to its stop, and that is said in the terms of
@@ -240,19 +310,23 @@ int main(int argc, char** argv) {
     }
     SimulationRecord record;
     std::vector<std::pair<std::string, double>> simulated;
-    if (kind == "turning") {
-      const auto r = SimulateTurningCircle(vessel, {model_speed, rudder, 0.0});
-      simulated = TurningMetricValues(r.metrics, ls, ts);
-      record = r.record;
-      sim_facts.note += std::string(sim_facts.note.empty() ? "" : "; ") + "steady turn: " +
-                        SteadyTurnMethodName(r.metrics.steady_method) + " (" + r.metrics.steady_note + ")";
-    } else {
-      ZigZagSpec spec{model_speed, std::abs(rudder), heading, rudder > 0 ? 1 : -1, 5};
-      const auto r = SimulateZigZag(vessel, spec);
-      simulated = ZigZagMetricValues(r.metrics, ts);
-      record = r.record;
-      sim_facts.switching_heading = heading;
-      sim_facts.note += std::string(sim_facts.note.empty() ? "" : "; ") + "extrema " + r.metrics.extremum_method;
+    try {
+      if (kind == "turning") {
+        const auto r = SimulateTurningCircle(vessel, {model_speed, rudder, 0.0});
+        simulated = TurningMetricValues(r.metrics, ls, ts);
+        record = r.record;
+        sim_facts.note += std::string(sim_facts.note.empty() ? "" : "; ") + "steady turn: " +
+                          SteadyTurnMethodName(r.metrics.steady_method) + " (" + r.metrics.steady_note + ")";
+      } else {
+        ZigZagSpec spec{model_speed, std::abs(rudder), heading, rudder > 0 ? 1 : -1, 5};
+        const auto r = SimulateZigZag(vessel, spec);
+        simulated = ZigZagMetricValues(r.metrics, ts);
+        record = r.record;
+        sim_facts.switching_heading = heading;
+        sim_facts.note += std::string(sim_facts.note.empty() ? "" : "; ") + "extrema " + r.metrics.extremum_method;
+      }
+    } catch (const NumericalError& e) {
+      throw NumericalError("the simulation of the trial's " + kind + ": " + e.what());
     }
     sim_facts.execute_time = record.execute_time * ts;
     sim_facts.neutral_rudder = record.approach.neutral_delta;
@@ -272,8 +346,7 @@ int main(int argc, char** argv) {
     }
 
     // Outputs.
-    std::filesystem::create_directories(output);
-    auto out = [&](const std::string& f) { return (std::filesystem::path(output) / f).string(); };
+    auto out = [&](const std::string& f) { return folder.Path(f); };
     json j;
     j["vessel"] = vessel.name;
     j["trial"] = trial_name;
@@ -322,24 +395,7 @@ int main(int argc, char** argv) {
     j["metrics"] = table;
 
     // Calibration of named parameters against the trial metrics.
-    if (!calibrate.empty()) {
-      std::vector<CalibrationParameter> parameters;
-      for (const auto& item : calibrate) {
-        const std::size_t eq = item.find('='), colon = item.find(':', eq == std::string::npos ? 0 : eq);
-        if (eq == std::string::npos || colon == std::string::npos) {
-          throw InputError("--calibrate: expected NAME=LOWER:UPPER, got '" + item + "'");
-        }
-        CalibrationParameter p;
-        p.name = item.substr(0, eq);
-        try {
-          p.lower = std::stod(item.substr(eq + 1, colon - eq - 1));
-          p.upper = std::stod(item.substr(colon + 1));
-        } catch (const std::exception&) {
-          throw InputError("--calibrate: expected numbers in NAME=LOWER:UPPER, got '" + item + "'");
-        }
-        p.initial = std::min(std::max(GetVesselParameter(vessel, p.name), p.lower), p.upper);
-        parameters.push_back(p);
-      }
+    if (!parameters.empty()) {
       std::vector<CalibrationTarget> targets;
       for (const auto& r : rows) {
         if (!std::isfinite(r.simulated)) continue;
@@ -352,13 +408,23 @@ int main(int argc, char** argv) {
       cm.rudder = rudder;
       cm.heading = heading;
       cm.scale = ls;
-      std::fprintf(stderr, "planing-compare: calibrating %zu parameter(s) against %zu metric(s)\n", parameters.size(), targets.size());
+      tools::Progress("planing-compare: calibrating %zu parameter(s) against %zu metric(s)", parameters.size(), targets.size());
       const CalibrationResult c = Calibrate(vessel, parameters, targets, cm);
+      if (c.failed_evaluations > 0) {
+        std::fprintf(stderr, "planing-compare: warning: %d of %d calibration simulations failed and were scored as failures; the first: %s\n",
+                     c.failed_evaluations, c.evaluations, c.first_failure.c_str());
+      }
       json cj;
       cj["termination"] = c.termination;
       cj["simulations"] = c.evaluations;
+      cj["failed_simulations"] = c.failed_evaluations;
+      if (!c.first_failure.empty()) cj["first_failure"] = c.first_failure;
       cj["mismatch_chi_square"] = c.mismatch;
       md << "\n## Calibration (NLopt BOBYQA, " << c.evaluations << " simulations: " << c.termination << ")\n\n"
+         << (c.failed_evaluations > 0 ? std::to_string(c.failed_evaluations) +
+                                             " of the simulations failed (diverged or did not turn) and were scored as "
+                                             "failures; the first: " + c.first_failure + "\n\n"
+                                       : std::string())
          << "| parameter | start | calibrated | bounds |\n|---|---|---|---|\n";
       for (std::size_t k = 0; k < parameters.size(); ++k) {
         cj["parameters"].push_back({{"name", parameters[k].name}, {"start", parameters[k].initial}, {"calibrated", c.values[k]},
@@ -456,19 +522,10 @@ int main(int argc, char** argv) {
     histories(record.ToTrack(), record.execute_time, ls, ts, "simulated", false);
     if (measured_track) histories(*measured_track, measured_execute, 1.0, 1.0, "measured", true);
     WriteFileAtomically(out("time_histories.svg"), RenderSvg(std::vector<Plot>{heading_plot, speed_plot}));
+    folder.Commit();
     std::cout << md.str();
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "planing-compare: input error: %s\n", e.what());
-    return 2;
-  } catch (const po::error& e) {
-    std::fprintf(stderr, "planing-compare: input error: %s (see --help)\n", e.what());
-    return 2;
-  } catch (const NumericalError& e) {
-    std::fprintf(stderr, "planing-compare: numerical failure: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "planing-compare: internal error: %s\n", e.what());
-    return 4;
+  } catch (...) {
+    return tools::ReportFailure(kTool);
   }
 }

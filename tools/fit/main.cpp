@@ -9,6 +9,9 @@
 #include <cmath>
 #include <string>
 
+#include "common/exit_codes.hpp"
+#include "common/options.hpp"
+#include "common/output_folder.hpp"
 #include "libfit/campaign_io.hpp"
 #include "libfit/fit_model.hpp"
 #include "libfit/fit_output.hpp"
@@ -19,12 +22,17 @@
 #include "libsim/vessel_io.hpp"
 
 namespace po = boost::program_options;
+namespace tools = planing::tools;
 
 namespace {
-constexpr int kExitInputError = 2;
-constexpr int kExitFitFailed = 3;
-constexpr int kExitInternalError = 4;
+constexpr const char* kTool = "planing-fit";
+constexpr int kExitFitFailed = tools::kExitNumericalFailure;
 constexpr const char* kSoftware = "PlaningKit planing-fit 0.1";
+
+// Accepted reference conditions: a towing-tank model runs at up to about 15 m/s, trims of
+// planing models stay within +-15 deg; the bounds leave room and stop a typing error.
+const tools::Range kReferenceSpeedRange{0.0, 50.0, true, false};
+const tools::Range kReferenceTrimRange{-45.0, 45.0, true, true};
 
 std::string Today() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -35,10 +43,12 @@ std::string Today() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tools::InstallInterruptHandling(kTool);
   try {
     std::string campaign_folder, model_file, base_vessel, output, loss;
     double reference_speed = 0.0, reference_draught = 0.0, reference_trim_deg = 0.0;
-    bool quiet = false, no_loro = false;
+    bool no_loro = false;
+    tools::CommonOptions common;
     po::options_description opts(
         "planing-fit: fits a captive-test campaign (DESIGN.md section 6 format) to the term-list\n"
         "hydrodynamic model with Ceres; every coefficient gets a standard error.\n"
@@ -53,21 +63,39 @@ int main(int argc, char** argv) {
         "reference-trim-deg", po::value(&reference_trim_deg), "reference trim (default: mean of the runs)")(
         "loss", po::value(&loss)->default_value("none"), "robust loss: none | huber | cauchy (scale 3 sigma)")(
         "no-loro", po::bool_switch(&no_loro), "skip the leave-one-run-out prediction errors")(
-        "output", po::value(&output)->default_value("output/fit"), "output folder")(
-        "quiet", po::bool_switch(&quiet), "no progress on stderr");
+        "output", po::value(&output)->default_value("output/fit"), "output folder");
+    tools::AddCommonOptions(opts, &common);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, opts), vm);
     po::notify(vm);
     if (vm.count("help") || argc == 1) {
-      std::cout << opts << "\nExit codes: 0 fitted, 2 bad input, 3 the fit failed (did not converge or no usable\n"
-                           "runs), 4 internal error.\n";
+      std::cout << opts << "\nExit code 3: the fit failed (did not converge or no usable runs).\n" << tools::ExitCodeHelp();
       return 0;
     }
+    tools::ApplyCommonOptions(common);
+    const bool quiet = common.quiet;
     if (campaign_folder.empty()) throw libsim::InputError("--campaign: expected a campaign folder, got none (see --help)");
+    tools::CheckInputFolder("--campaign", campaign_folder);
+    if (!model_file.empty()) tools::CheckInputFile("--model", model_file);
+    if (!base_vessel.empty()) tools::CheckInputFile("--base-vessel", base_vessel);
+    if (vm.count("reference-speed-mps")) {
+      tools::CheckRange("--reference-speed-mps", reference_speed, kReferenceSpeedRange, "a carriage speed", "m/s");
+    }
+    if (vm.count("reference-trim-deg")) {
+      tools::CheckRange("--reference-trim-deg", reference_trim_deg, kReferenceTrimRange, "a trim", "deg");
+    }
+    if (loss != "none" && loss != "huber" && loss != "cauchy") {
+      throw libsim::InputError("--loss: expected none, huber or cauchy, got " + libsim::QuoteForMessage(loss));
+    }
     auto say = [&](const std::string& text) {
       if (!quiet) std::fprintf(stderr, "planing-fit: %s\n", text.c_str());
     };
     const libfit::Campaign campaign = libfit::LoadCampaign(campaign_folder);
+    if (vm.count("reference-draught-m")) {
+      tools::CheckRange("--reference-draught-m", reference_draught, {0.0, campaign.info.model.length, true, false},
+                        "a draught", "m", "up to the model's length Lpp");
+    }
+    tools::OutputFolder out(output, kTool, {"--output", common.overwrite, {campaign_folder, model_file, base_vessel}});
     say("campaign " + campaign.info.name + ": " + std::to_string(campaign.runs.size()) + " runs (" +
         std::to_string(campaign.excluded.size()) + " excluded by the reader)");
     libfit::FitContext context;
@@ -119,7 +147,8 @@ int main(int argc, char** argv) {
     }
     const std::vector<double> loro = no_loro ? std::vector<double>(runs.size(), std::nan(""))
                                              : libfit::LeaveOneRunOut(runs, model, fit, options);
-    libfit::WriteFitOutputs(output, context, runs, model, fit, loro);
+    libfit::WriteFitOutputs(out.staging(), context, runs, model, fit, loro);
+    out.Commit();
     say("wrote " + output + "/coefficients.yaml, fit_summary.json, report.md");
     if (!fit.undetermined.empty()) say(std::to_string(fit.undetermined.size()) + " coefficients not determined by these tests (see report.md)");
     if (!fit.converged) {
@@ -127,17 +156,7 @@ int main(int argc, char** argv) {
       return kExitFitFailed;
     }
     return 0;
-  } catch (const libsim::InputError& e) {
-    std::fprintf(stderr, "planing-fit: input error: %s\n", e.what());
-    return kExitInputError;
-  } catch (const po::error& e) {
-    std::fprintf(stderr, "planing-fit: input error: %s (see --help)\n", e.what());
-    return kExitInputError;
-  } catch (const libsim::NumericalError& e) {
-    std::fprintf(stderr, "planing-fit: fit failed: %s\n", e.what());
-    return kExitFitFailed;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "planing-fit: internal error: %s\n", e.what());
-    return kExitInternalError;
+  } catch (...) {
+    return tools::ReportFailure(kTool, "fit failed");
   }
 }

@@ -8,10 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "common/exit_codes.hpp"
+#include "common/options.hpp"
+#include "common/output_folder.hpp"
 #include "libsim/conventions.hpp"
 #include "libsim/errors.hpp"
 #include "libsim/imo_criteria.hpp"
@@ -25,14 +29,34 @@
 #include "uncertainty_cli.hpp"
 
 namespace po = boost::program_options;
+namespace tools = planing::tools;
 using nlohmann::json;
 using namespace libsim;
 
 namespace {
 
-constexpr int kExitInputError = 2;
-constexpr int kExitNumericalFailure = 3;
-constexpr int kExitInternalError = 4;
+constexpr const char* kTool = "planing-simulate";
+
+// Accepted flag values (exit 2 outside them, naming the flag):
+// - approach speed: Froude numbers U / sqrt(g L) from 0.01 (a ship at about 1 kn; slower,
+//   the manoeuvre takes longer than any record and the hull models lose their meaning) to
+//   5 (beyond any planing craft);
+// - scale: a full-scale ship 1 to 1000 times the length of the model in the vessel file;
+// - water density: 900 to 1300 kg/m^3, fresh water to the densest brines;
+// - rudder: (0, 90] deg and within the steering gear's limit; the zig-zag switching
+//   heading (0, 180) deg, as in a manoeuvre file;
+// - disturbance: a sway velocity up to the approach speed, a yaw rate up to 2 U/L (beyond a
+//   hard-over turn), heel and trim short of the simulator's divergence limits (80 and 60 deg).
+constexpr double kMinFroudeNumber = 0.01, kMaxFroudeNumber = 5.0;
+const tools::Range kScaleRange{1.0, 1000.0};
+const tools::Range kWaterDensityRange{900.0, 1300.0};
+const tools::Range kRudderRange{0.0, 90.0, true, false};
+const tools::Range kHeadingRange{0.0, 180.0, true, true};
+constexpr double kMaxDisturbanceYawRate = 2.0;  // times U/L
+const tools::Range kDisturbanceHeelRange{-80.0, 80.0, true, true};
+const tools::Range kDisturbanceTrimRange{-60.0, 60.0, true, true};
+// The IMO set runs 20/20 zig-zags: a steering gear that cannot reach 20 deg cannot run it.
+constexpr double kImoLargestZigZagDeg = 20.0;
 
 // Output scaling: identity at model scale, Froude scaling to full scale otherwise.
 struct OutputScale {
@@ -217,7 +241,9 @@ json ImoJson(const ImoAssessment& imo) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tools::InstallInterruptHandling(kTool);
   try {
+    tools::CommonOptions common;
     std::string vessel_path, manoeuvre_file, manoeuvre, output_dir, side_text, method, sweep, approach;
     bool has_full_length = false;
     double disturb_v = 0.0, disturb_r_degps = 0.0, disturb_phi_deg = 0.0, disturb_theta_deg = 0.0;
@@ -239,8 +265,8 @@ int main(int argc, char** argv) {
         ("speed-kn", po::value(&speed_kn), "approach speed [kn]")
         ("speed-mps", po::value(&speed_mps), "approach speed [m/s] (default: the vessel's service speed)")
         ("rudder-deg", po::value(&rudder_deg)->default_value(35.0), "rudder or nozzle angle [deg] from the neutral rudder of the approach (turning, zig-zag, pull-out; "
-         "for spirals the largest absolute angle)")
-        ("heading-deg", po::value(&heading_deg)->default_value(0.0), "zig-zag switching heading [deg] (default: the rudder angle)")
+         "for spirals the largest absolute angle), in (0, 90]")
+        ("heading-deg", po::value(&heading_deg), "zig-zag switching heading [deg], in (0, 180) (default: the rudder angle)")
         ("side", po::value(&side_text)->default_value("starboard"), "first rudder side: starboard | port")
         ("method", po::value(&method)->default_value("adaptive"), "integrator: adaptive (Dormand-Prince 5(4)) | rk4")
         ("approach", po::value(&approach)->default_value("trimmed"),
@@ -254,19 +280,50 @@ int main(int argc, char** argv) {
         ("disturb-theta-deg", po::value(&disturb_theta_deg), "disturbance: added trim [deg]")
         ("sweep", po::value(&sweep), "NAME=v1,v2,...: rerun the manoeuvre for each value of a vessel parameter "
          "(damping.kappa_roll, hull.Nr, hull.Yv.scale, steering.max_rate_deg_per_s, ...) and write sweep.csv")
-        ("output", po::value(&output_dir)->default_value("output/simulate"), "output folder (created if missing)");
+        ("output", po::value(&output_dir)->default_value("output/simulate"),
+         "output folder (created if missing; a previous output of this tool is replaced only with --overwrite)");
     planing_simulate::MonteCarloFlags monte_carlo;
     planing_simulate::AddMonteCarloOptions(&opts, &monte_carlo);
+    tools::AddCommonOptions(opts, &common);
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, opts), vm);
     po::notify(vm);
     if (vm.count("help") || argc == 1) {
       std::cout << opts << "\nOutputs per manoeuvre in the output folder: <name>.csv (time series, units in the\n"
                    "column names, forces per module), <name>_track.svg / <name>_time.svg, and metrics.json.\n"
-                   "Exit codes: 0 done, 2 bad input, 3 numerical failure, 4 internal error.\n";
+                   "A sweep in which some values fail writes the others and returns 3.\n" << tools::ExitCodeHelp();
       return 0;
     }
+    tools::ApplyCommonOptions(common);
     if (vessel_path.empty()) throw InputError("--vessel: expected a vessel YAML file, got none (see --help)");
+    tools::CheckInputFile("--vessel", vessel_path);
+    if (!manoeuvre_file.empty()) tools::CheckInputFile("--manoeuvre-file", manoeuvre_file);
+    bool has_heading = vm.count("heading-deg") > 0;
+    // Flags typed on the command line are checked as typed; a manoeuvre file's values are
+    // checked by its reader.
+    if (vm.count("rudder-deg") && !vm["rudder-deg"].defaulted()) {
+      tools::CheckRange("--rudder-deg", rudder_deg, kRudderRange, "a rudder angle", "deg", "the side is --side");
+    }
+    if (has_heading) tools::CheckRange("--heading-deg", heading_deg, kHeadingRange, "a switching heading", "deg");
+    if (vm.count("full-scale-rho-kgpm3")) {
+      tools::CheckRange("--full-scale-rho-kgpm3", rho_full, kWaterDensityRange, "a water density", "kg/m^3");
+    }
+    if (vm.count("disturb-phi-deg")) {
+      tools::CheckRange("--disturb-phi-deg", disturb_phi_deg, kDisturbanceHeelRange, "a heel disturbance", "deg",
+                        "short of the 80 deg capsize limit");
+    }
+    if (vm.count("disturb-theta-deg")) {
+      tools::CheckRange("--disturb-theta-deg", disturb_theta_deg, kDisturbanceTrimRange, "a trim disturbance", "deg",
+                        "short of the 60 deg divergence limit");
+    }
+    for (const char* flag : {"disturb-v-mps", "disturb-r-degps", "speed-kn", "speed-mps", "full-scale-length-m"}) {
+      if (vm.count(flag)) {
+        const double value = vm[flag].as<double>();
+        if (!std::isfinite(value)) {
+          throw InputError("--" + std::string(flag) + ": expected a finite number, got " + tools::FormatValue(value));
+        }
+      }
+    }
     // A manoeuvre file gives defaults; a flag typed on the command line wins over it.
     std::optional<double> file_speed;
     if (!manoeuvre_file.empty()) {
@@ -277,6 +334,7 @@ int main(int argc, char** argv) {
       take("manoeuvre", manoeuvre, f.manoeuvre);
       take("rudder-deg", rudder_deg, f.rudder_deg);
       take("heading-deg", heading_deg, f.heading_deg);
+      has_heading = has_heading || f.heading_deg.has_value();
       take("side", side_text, f.side);
       take("method", method, f.method);
       take("approach", approach, f.approach);
@@ -303,6 +361,9 @@ int main(int argc, char** argv) {
     OutputScale scale;
     if (vm.count("full-scale-length-m")) has_full_length = true;
     if (has_full_length) {
+      const double L_model = vessel.particulars.length;
+      tools::CheckRange("--full-scale-length-m", full_length, {kScaleRange.lower * L_model, kScaleRange.upper * L_model},
+                        "a full-scale length", "m", "1 to 1000 times the vessel file's " + tools::FormatValue(L_model) + " m");
       scale.froude.emplace(full_length / vessel.particulars.length, vessel.particulars.rho, rho_full);
     }
     double speed = vessel.particulars.service_speed;
@@ -312,6 +373,23 @@ int main(int argc, char** argv) {
     if (file_speed) speed = *file_speed;
     if ((vm.count("speed-kn") || vm.count("speed-mps") || file_speed) && scale.froude) speed = scale.froude->SpeedToModel(speed);
     if (!(speed > 0.0)) throw InputError("approach speed: expected a positive speed (flag or the vessel's service_speed), got " + std::to_string(speed) + " m/s");
+    {
+      // The speed as given (full scale when scaled) against the Froude number range.
+      const double L_given = scale.froude ? scale.froude->LengthToFull(vessel.particulars.length) : vessel.particulars.length;
+      const double given = scale.Speed(speed), root_gL = std::sqrt(kGravity * L_given);
+      const tools::Range mps{kMinFroudeNumber * root_gL, kMaxFroudeNumber * root_gL};
+      const std::string why = "Froude number " + tools::FormatValue(kMinFroudeNumber) + " to " +
+                              tools::FormatValue(kMaxFroudeNumber) + " for L = " + tools::FormatValue(L_given) + " m";
+      if (vm.count("speed-kn") && !file_speed) {
+        tools::CheckRange("--speed-kn", speed_kn, {MetresPerSecondToKnots(mps.lower), MetresPerSecondToKnots(mps.upper)},
+                          "an approach speed", "kn", why);
+      } else if (vm.count("speed-mps") && !file_speed) {
+        tools::CheckRange("--speed-mps", speed_mps, mps, "an approach speed", "m/s", why);
+      } else {
+        tools::CheckRange(file_speed ? "the manoeuvre file's speed" : "the vessel's service speed", given, mps,
+                          "an approach speed", "m/s", why);
+      }
+    }
     int side = 1;
     if (side_text == "port") side = -1;
     else if (side_text != "starboard") throw InputError("--side: expected starboard or port, got '" + side_text + "'");
@@ -322,7 +400,44 @@ int main(int argc, char** argv) {
     else if (approach != "trimmed") throw InputError("--approach: expected trimmed or zero-rudder, got '" + approach + "'");
     const double L = vessel.particulars.length;
     double rudder = DegToRad(rudder_deg);
-    const double heading = DegToRad(heading_deg > 0.0 ? heading_deg : rudder_deg);
+    const double heading = DegToRad(has_heading ? heading_deg : rudder_deg);
+    {
+      // Disturbances at the scale of the flags (full scale when scaled).
+      const double U = scale.Speed(speed), L_given = scale.Length(L);
+      if (vm.count("disturb-v-mps") || disturb_v != 0.0) {
+        tools::CheckRange("sway disturbance (--disturb-v-mps)", disturb_v, {-U, U}, "a sway velocity", "m/s",
+                          "up to the approach speed");
+      }
+      if (vm.count("disturb-r-degps") || disturb_r_degps != 0.0) {
+        const double r_max = RadToDeg(kMaxDisturbanceYawRate * U / L_given);
+        tools::CheckRange("yaw disturbance (--disturb-r-degps)", disturb_r_degps, {-r_max, r_max}, "a yaw rate", "deg/s",
+                          "up to 2 U/L");
+      }
+      if (disturb_phi_deg != 0.0 && !vessel.active_dofs[3]) {
+        throw InputError("--disturb-phi-deg: expected 0 for vessel '" + vessel.name + "', which has no roll freedom (dofs), got " +
+                         tools::FormatValue(disturb_phi_deg));
+      }
+      if (disturb_theta_deg != 0.0 && !vessel.active_dofs[4]) {
+        throw InputError("--disturb-theta-deg: expected 0 for vessel '" + vessel.name + "', which has no pitch freedom (dofs), got " +
+                         tools::FormatValue(disturb_theta_deg));
+      }
+    }
+    // What each manoeuvre steers with, checked against a vessel (each value of a sweep too)
+    // before any work starts.
+    auto check_steering = [&](const Vessel& craft, const std::string& which) {
+      const double limit_deg = RadToDeg(craft.steering.max_angle);
+      const bool steered = manoeuvre == "turning" || manoeuvre == "zigzag" || manoeuvre == "spiral" ||
+                           manoeuvre == "reverse-spiral" || manoeuvre == "pullout";
+      if (steered && rudder_deg > limit_deg * (1.0 + 1e-12)) {
+        throw InputError("--rudder-deg: rudder angle " + std::to_string(rudder_deg) + " deg exceeds the steering gear's limit of " +
+                         std::to_string(limit_deg) + " deg of " + which);
+      }
+      if (manoeuvre == "imo" && limit_deg < kImoLargestZigZagDeg * (1.0 - 1e-12)) {
+        throw InputError("--manoeuvre imo: expected a steering gear that reaches the 20 deg of the 20/20 zig-zag, got a limit of " +
+                         tools::FormatValue(limit_deg) + " deg (steering.max_angle_deg of " + which + ")");
+      }
+    };
+    check_steering(vessel, "vessel '" + vessel.name + "'");
     if (planing_simulate::MonteCarloRequested(vm, monte_carlo, !sweep.empty())) {
       ManoeuvreRequest request;
       request.kind = manoeuvre;
@@ -336,11 +451,15 @@ int main(int argc, char** argv) {
       request.disturb_r = DegToRad(scale.froude ? scale.froude->AngularRateToModel(disturb_r_degps) : disturb_r_degps);
       request.disturb_phi = DegToRad(disturb_phi_deg);
       request.disturb_theta = DegToRad(disturb_theta_deg);
-      planing_simulate::RunMonteCarlo(monte_carlo, vessel, vessel_path, request, output_dir);
+      tools::OutputFolder study(output_dir, kTool, {"--output", common.overwrite, {vessel_path, manoeuvre_file}});
+      planing_simulate::RunMonteCarlo(monte_carlo, vessel, vessel_path, request, study.staging());
+      study.Commit();
       return 0;
     }
-    std::filesystem::create_directories(output_dir);
-    auto out = [&](const std::string& name) { return (std::filesystem::path(output_dir) / name).string(); };
+    std::unique_ptr<tools::OutputFolder> folder;
+    auto out = [&](const std::string& name) { return folder->Path(name); };
+    // The manoeuvre in progress, named in a numerical failure's message.
+    std::string current;
 
     // Runs the selected manoeuvre on `craft`, filling `metrics`; files are written when
     // `prefix` is not null (a sweep writes only its table).
@@ -349,7 +468,8 @@ int main(int argc, char** argv) {
       auto name_of = [&](const std::string& n) { return std::string(files ? prefix : "") + n; };
       // `turn_rudder` [rad] from the neutral rudder, signed by the side.
       auto turning = [&](double turn_rudder, const std::string& name) {
-        std::fprintf(stderr, "planing-simulate: %s: turning circle, rudder %+.1f deg from neutral\n", name.c_str(), RadToDeg(turn_rudder));
+        current = name;
+        tools::Progress("planing-simulate: %s: turning circle, rudder %+.1f deg from neutral", name.c_str(), RadToDeg(turn_rudder));
         const auto r = SimulateTurningCircle(craft, {speed, turn_rudder, 0.0}, options);
         if (files) {
           char title[160];
@@ -362,7 +482,8 @@ int main(int argc, char** argv) {
         return r.metrics;
       };
       auto zigzag = [&](double angle, double check, int s, const std::string& name) {
-        std::fprintf(stderr, "planing-simulate: %s: zig-zag %.0f/%.0f, first to %s\n", name.c_str(), RadToDeg(angle), RadToDeg(check), s > 0 ? "starboard" : "port");
+        current = name;
+        tools::Progress("planing-simulate: %s: zig-zag %.0f/%.0f, first to %s", name.c_str(), RadToDeg(angle), RadToDeg(check), s > 0 ? "starboard" : "port");
         ZigZagSpec spec{speed, angle, check, s, 5};
         const auto r = SimulateZigZag(craft, spec, options);
         if (files) {
@@ -407,7 +528,8 @@ int main(int argc, char** argv) {
         spec.approach_speed = speed;
         for (int k = 10; k >= -10; --k) spec.rudder_angles.push_back(rudder * k / 10.0);
         for (int k = -9; k <= 10; ++k) spec.rudder_angles.push_back(rudder * k / 10.0);
-        std::fprintf(stderr, "planing-simulate: direct spiral, %zu rudder steps\n", spec.rudder_angles.size());
+        current = "direct spiral";
+        tools::Progress("planing-simulate: direct spiral, %zu rudder steps", spec.rudder_angles.size());
         const auto r = SimulateDirectSpiral(craft, spec, options);
         CsvWriter csv({"step", "delta_deg", "r_degps", "U_mps", "steady"});
         PlotSeries pts = Line("direct spiral (down then up)", {}, {});
@@ -424,13 +546,14 @@ int main(int argc, char** argv) {
         write_spiral("spiral", "direct spiral", "steady rate of turn r [deg/s]", csv, pts);
         metrics["direct_spiral"] = steps;
       } else if (manoeuvre == "reverse-spiral") {
+        current = "reverse spiral";
         // Rates of turn from the steady rate of a turn at the full rudder angle.
         const auto tc = SimulateTurningCircle(craft, {speed, rudder, 0.0}, options);
         const double r_max = DegToRad(*tc.metrics.steady_rate_of_turn_degps);
         ReverseSpiralSpec spec;
         spec.approach_speed = speed;
         for (int k = 12; k >= -12; --k) spec.rates_of_turn.push_back(r_max * k / 12.0);
-        std::fprintf(stderr, "planing-simulate: reverse spiral, %zu rates of turn\n", spec.rates_of_turn.size());
+        tools::Progress("planing-simulate: reverse spiral, %zu rates of turn", spec.rates_of_turn.size());
         const auto r = SimulateReverseSpiral(craft, spec, options);
         const auto loop = AnalyseInstabilityLoop(r);
         CsvWriter csv({"step", "r_command_degps", "r_degps", "delta_deg", "delta_scatter_deg", "U_mps", "saturated"});
@@ -449,7 +572,8 @@ int main(int argc, char** argv) {
         metrics["reverse_spiral"] = steps;
         metrics["instability_loop"] = {{"width_deg", loop.width_deg}, {"height_degps", scale.Rate(loop.height_degps)}};
       } else if (manoeuvre == "pullout") {
-        std::fprintf(stderr, "planing-simulate: pull-out after a %+.1f deg turn\n", side * rudder_deg);
+        current = "pull-out";
+        tools::Progress("planing-simulate: pull-out after a %+.1f deg turn", side * rudder_deg);
         const auto r = SimulatePullOut(craft, {speed, side * rudder, 0.0, 60.0}, options);
         if (files) {
           WriteTimeSeries(out(name_of("pullout.csv")), r.record, scale);
@@ -463,7 +587,8 @@ int main(int argc, char** argv) {
         spec.yaw_rate = DegToRad(scale.froude ? scale.froude->AngularRateToModel(disturb_r_degps) : disturb_r_degps);
         spec.heel = DegToRad(disturb_phi_deg);
         spec.trim = DegToRad(disturb_theta_deg);
-        std::fprintf(stderr, "planing-simulate: initial disturbance\n");
+        current = "initial disturbance";
+        tools::Progress("planing-simulate: initial disturbance");
         const auto r = SimulateDisturbance(craft, spec, options);
         if (files) {
           WriteTimeSeries(out(name_of("disturbance.csv")), r.record, scale);
@@ -493,6 +618,34 @@ int main(int argc, char** argv) {
       }
     };
 
+    // --sweep NAME=v1,v2,...: every value is checked on its variant before anything runs.
+    std::string parameter;
+    std::vector<double> values;
+    std::vector<Vessel> variants;
+    if (!sweep.empty()) {
+      const std::size_t eq = sweep.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw InputError("--sweep: expected NAME=v1,v2,..., got " + QuoteForMessage(sweep));
+      }
+      parameter = sweep.substr(0, eq);
+      std::stringstream list(sweep.substr(eq + 1));
+      for (std::string item; std::getline(list, item, ',');) {
+        const auto value = ParseFiniteNumber(item);
+        if (!value) throw InputError("--sweep: expected finite numbers, got " + QuoteForMessage(item));
+        values.push_back(*value);
+      }
+      if (values.empty()) throw InputError("--sweep: expected at least one value after '=', got none");
+      for (const double value : values) {
+        Vessel variant = vessel;
+        SetVesselParameter(&variant, parameter, value);
+        check_steering(variant, parameter + " = " + tools::FormatValue(value));
+        variants.push_back(std::move(variant));
+      }
+    }
+    folder = std::make_unique<tools::OutputFolder>(output_dir, kTool,
+                                                   tools::OutputFolderOptions{"--output", common.overwrite,
+                                                                              {vessel_path, manoeuvre_file}});
+
     json metrics;
     metrics["vessel"] = vessel.name;
     metrics["vessel_file"] = vessel_path;
@@ -505,80 +658,79 @@ int main(int argc, char** argv) {
     const ApproachState approach_state = SolveApproach(vessel, speed, options);
     metrics["approach_speed_kn"] = MetresPerSecondToKnots(scale.Speed(approach_state.speed));
     metrics["approach"] = ApproachJson(approach_state, scale);
+    std::size_t failed = 0;
+    std::string failed_values;
     if (sweep.empty()) {
-      run_manoeuvre(vessel, metrics, "");
+      try {
+        run_manoeuvre(vessel, metrics, "");
+      } catch (const NumericalError& e) {
+        throw NumericalError(current + ": " + e.what());
+      }
     } else {
-      // --sweep NAME=v1,v2,...: rerun the manoeuvre for each value and tabulate the metrics.
-      const std::size_t eq = sweep.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--sweep: expected NAME=v1,v2,..., got '" + sweep + "'");
-      const std::string parameter = sweep.substr(0, eq);
-      std::vector<double> values;
-      std::stringstream list(sweep.substr(eq + 1));
-      for (std::string item; std::getline(list, item, ',');) {
-        double v = 0.0;
-        const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-        if (ec != std::errc() || end != item.data() + item.size()) throw InputError("--sweep: expected a number, got '" + item + "'");
-        values.push_back(v);
-      }
-      if (values.empty()) throw InputError("--sweep: expected at least one value after '=', got none");
-      std::fprintf(stderr, "planing-simulate: sweep of %s over %zu values (nominal %g)\n", parameter.c_str(), values.size(),
-                   GetVesselParameter(vessel, parameter));
+      // Rerun the manoeuvre for each value and tabulate the metrics. A value whose run fails
+      // is a row of its own (status "failed", its message in metrics.json); the others are
+      // kept, and the tool returns 3 after writing them.
+      tools::Progress("planing-simulate: sweep of %s over %zu values (nominal %g)", parameter.c_str(), values.size(),
+                      GetVesselParameter(vessel, parameter));
       json rows = json::array();
-      std::vector<std::string> columns;
-      std::vector<std::vector<double>> table;
-      for (double value : values) {
-        Vessel variant = vessel;
-        SetVesselParameter(&variant, parameter, value);
+      std::vector<json> flats(values.size());
+      std::vector<std::string> errors(values.size());
+      for (std::size_t k = 0; k < values.size(); ++k) {
         json m;
-        run_manoeuvre(variant, m, nullptr);
-        json flat = m.flatten();
-        std::vector<double> row{value};
-        if (columns.empty()) {
-          columns.push_back(parameter);
-          for (auto& [key, v] : flat.items()) if (v.is_number()) columns.push_back(key);
+        try {
+          run_manoeuvre(variants[k], m, nullptr);
+          flats[k] = m.flatten();
+          rows.push_back({{"value", values[k]}, {"status", "ok"}, {"metrics", m}});
+        } catch (const NumericalError& e) {
+          errors[k] = parameter + " = " + tools::FormatValue(values[k]) + ": " + current + ": " + e.what();
+          std::fprintf(stderr, "planing-simulate: sweep value failed: %s\n", errors[k].c_str());
+          failed_values += (failed_values.empty() ? "" : ", ") + parameter + " = " + tools::FormatValue(values[k]);
+          ++failed;
+          rows.push_back({{"value", values[k]}, {"status", "failed"}, {"error", errors[k]}});
         }
-        for (std::size_t c = 1; c < columns.size(); ++c) {
-          const auto it = flat.find(columns[c]);
-          row.push_back(it != flat.end() && it->is_number() ? it->get<double>() : std::nan(""));
-        }
-        table.push_back(row);
-        rows.push_back({{"value", value}, {"metrics", m}});
       }
-      // Column names from JSON pointers ("/turning_circle/advance_m" -> "turning_circle.advance_m").
-      std::vector<std::string> header;
+      // Columns from the first run that finished; column names from JSON pointers
+      // ("/turning_circle/advance_m" -> "turning_circle.advance_m").
+      std::vector<std::string> columns;
+      for (const auto& flat : flats) {
+        if (flat.is_null()) continue;
+        for (auto& [key, v] : flat.items()) if (v.is_number()) columns.push_back(key);
+        break;
+      }
+      std::string csv_text = parameter + ",status";
       for (auto c : columns) {
         if (!c.empty() && c[0] == '/') c = c.substr(1);
         std::replace(c.begin(), c.end(), '/', '.');
-        header.push_back(c);
+        csv_text += "," + c;
       }
-      std::string csv_text;
-      for (std::size_t c = 0; c < header.size(); ++c) csv_text += (c ? "," : "") + header[c];
       csv_text += "\n";
-      for (const auto& row : table) {
-        for (std::size_t c = 0; c < row.size(); ++c) {
-          char cell[32];
-          std::snprintf(cell, sizeof cell, "%.9g", row[c]);
-          csv_text += (c ? "," : "") + std::string(cell);
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        char cell[32];
+        std::snprintf(cell, sizeof cell, "%.9g", values[k]);
+        csv_text += std::string(cell) + (errors[k].empty() ? ",ok" : ",failed");
+        for (const auto& c : columns) {
+          const auto it = flats[k].is_null() ? flats[k].end() : flats[k].find(c);
+          const bool have = !flats[k].is_null() && it != flats[k].end() && it->is_number();
+          std::snprintf(cell, sizeof cell, "%.9g", have ? it->get<double>() : std::nan(""));
+          csv_text += "," + std::string(cell);
         }
         csv_text += "\n";
       }
       WriteFileAtomically(out("sweep.csv"), csv_text);
-      metrics["sweep"] = {{"parameter", parameter}, {"runs", rows}};
+      metrics["sweep"] = {{"parameter", parameter}, {"runs", rows}, {"failed", failed}};
     }
     WriteFileAtomically(out("metrics.json"), metrics.dump(2) + "\n");
-    std::fprintf(stderr, "planing-simulate: wrote %s\n", out("metrics.json").c_str());
+    folder->Commit();
+    tools::Progress("planing-simulate: wrote %s", (std::filesystem::path(output_dir) / "metrics.json").c_str());
+    if (failed > 0) {
+      std::fprintf(stderr,
+                   "planing-simulate: numerical failure: %zu of %zu sweep values failed (%s, as said above); the "
+                   "others are in %s/sweep.csv, the failures marked \"failed\" and explained in metrics.json\n",
+                   failed, values.size(), failed_values.c_str(), output_dir.c_str());
+      return tools::kExitNumericalFailure;
+    }
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "planing-simulate: input error: %s\n", e.what());
-    return kExitInputError;
-  } catch (const po::error& e) {
-    std::fprintf(stderr, "planing-simulate: input error: %s (see --help)\n", e.what());
-    return kExitInputError;
-  } catch (const NumericalError& e) {
-    std::fprintf(stderr, "planing-simulate: numerical failure: %s\n", e.what());
-    return kExitNumericalFailure;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "planing-simulate: internal error: %s\n", e.what());
-    return kExitInternalError;
+  } catch (...) {
+    return tools::ReportFailure(kTool);
   }
 }
