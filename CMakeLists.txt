@@ -9,6 +9,7 @@ option(PLANING_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PLANING_BUILD_TOOLS "Build the command-line tools" ON)
 option(PLANING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLANING_WERROR "Treat warnings on our own targets as errors" OFF)
+option(PLANING_FUZZ_LIBFUZZER "Also build libFuzzer programs of the readers' fuzz targets (Clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

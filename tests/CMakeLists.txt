@@ -205,3 +205,55 @@ foreach(cluster_test slurm_job_array gnu_parallel)
                    $<TARGET_FILE:planing-simulate> $<TARGET_FILE:planing-merge> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster.${cluster_test} PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+# Fuzzing of every reader (tests/fuzz): a deterministic driver, built with any compiler,
+# runs each target on its seeds and on mutations of them drawn from a fixed seed, within a
+# few seconds (label fuzz). Under PLANING_SANITIZE the sanitizers watch it too.
+add_executable(fuzz_driver fuzz/fuzz_driver.cpp fuzz/fuzz_targets.cpp)
+target_link_libraries(fuzz_driver PRIVATE libfit)
+target_compile_definitions(fuzz_driver PRIVATE PLANING_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+planing_configure_target(fuzz_driver)
+set(fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
+set(fuzz_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(fuzz_seeds_campaign ${fuzz_data}/campaigns/valid_small/campaign.yaml ${fuzz_data}/campaigns/measured_port_signs/campaign.yaml
+    ${fuzz_data}/campaigns/hmri_duplicates/campaign.yaml ${PROJECT_SOURCE_DIR}/pmm_data/model233/campaign/campaign.yaml
+    ${fuzz_seeds}/campaign_with_runs.txt)
+file(GLOB fuzz_run_files ${fuzz_data}/campaigns/*/runs/*.csv)
+set(fuzz_seeds_run_csv ${fuzz_run_files} ${fuzz_seeds}/ps01.csv.gz)
+file(GLOB fuzz_vessels ${PROJECT_SOURCE_DIR}/vessels/*.yaml ${fuzz_data}/vessels/*.yaml)
+set(fuzz_seeds_vessel ${fuzz_vessels} ${fuzz_data}/tank/linear_craft.yaml)
+file(GLOB fuzz_manoeuvres ${PROJECT_SOURCE_DIR}/manoeuvres/*.yaml ${fuzz_data}/manoeuvres/*.yaml)
+set(fuzz_seeds_manoeuvre ${fuzz_manoeuvres} ${fuzz_seeds}/manoeuvre_all_keys.yaml)
+set(fuzz_seeds_test_matrix ${fuzz_data}/tank/linear_matrix.yaml ${fuzz_seeds}/matrix_families.yaml
+    ${PROJECT_SOURCE_DIR}/pmm_data/model233/test_matrix.yaml)
+set(fuzz_seeds_trial ${PROJECT_SOURCE_DIR}/pmm_data/voyager/turning_trials_summary.yaml ${fuzz_data}/trials/track_with_gap.csv
+    ${fuzz_seeds}/track_zigzag.csv ${fuzz_seeds}/marin_track.dat)
+# Iterations are fixed (the same inputs every run); --max-seconds only guards a slow build.
+set(PLANING_FUZZ_ITERATIONS 3000 CACHE STRING "Mutated inputs per fuzz target in the test suite")
+foreach(target campaign run_csv vessel manoeuvre test_matrix trial)
+  add_test(NAME fuzz.${target}
+           COMMAND fuzz_driver ${target} --iterations ${PLANING_FUZZ_ITERATIONS} --seed 20240610 --max-seconds 8
+                   --max-input-seconds 10 ${fuzz_seeds_${target}})
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS "unit;fuzz" TIMEOUT 120)
+endforeach()
+
+# libFuzzer programs for longer campaigns by hand (Clang only), one per target:
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DPLANING_FUZZ_LIBFUZZER=ON
+#   build-fuzz/tests/fuzz_vessel -max_total_time=600 -max_len=65536 corpus_dir/ vessels/
+if(PLANING_FUZZ_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLANING_FUZZ_LIBFUZZER needs Clang (libFuzzer); the deterministic driver runs with any compiler")
+  endif()
+  foreach(target campaign run_csv vessel manoeuvre test_matrix trial)
+    add_executable(fuzz_${target} fuzz/libfuzzer_main.cpp fuzz/fuzz_targets.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE libfit)
+    target_compile_definitions(fuzz_${target} PRIVATE PLANING_FUZZ_TARGET="${target}"
+                               PLANING_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    planing_configure_target(fuzz_${target})
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    if(NOT PLANING_SANITIZE)
+      target_compile_options(fuzz_${target} PRIVATE -fsanitize=address,undefined)
+      target_link_options(fuzz_${target} PRIVATE -fsanitize=address,undefined)
+    endif()
+  endforeach()
+endif()
