@@ -139,6 +139,7 @@ planing_add_test(test_strip_waves SOURCES libsim/strip/test_strip_waves.cpp LIBS
 planing_add_test(test_strip_model SOURCES libsim/strip/test_strip_model.cpp LIBS libsim)
 planing_add_test(test_strip_calm_water SOURCES libsim/strip/test_strip_calm_water.cpp LIBS libsim)
 planing_add_test(test_fridsma_calm_water SOURCES validation/test_fridsma_calm_water.cpp LIBS libsim LABEL validation)
+planing_add_test(test_input_safety SOURCES libsim/test_input_safety.cpp LIBS libfit GTest::gmock ZLIB::ZLIB)
 
 # The uncertainty engine (libsim/uncertainty): samples, the fit covariance, Monte Carlo against
 # first order, threads, shards, failures, IMO criteria.

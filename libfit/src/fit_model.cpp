@@ -99,7 +99,7 @@ FitModel LoadFitModel(const std::string& path, const libsim::ReferenceCondition&
       terms.push_back(MakeTerm(name, basis));
       if (extra.speed_power) terms.back().speed_power = *extra.speed_power;
     } catch (const libsim::InputError& e) {
-      reader.Fail(entry, "a term name and condition basis functions", std::string("'") + name + "' (" + e.what() + ")");
+      reader.Fail(entry, "a term name and condition basis functions", libsim::QuoteForMessage(name) + " (" + libsim::EscapeForMessage(e.what()) + ")");
     }
     extras.push_back(extra);
   }

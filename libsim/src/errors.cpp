@@ -16,26 +16,32 @@ std::string LocatedMessage(const std::string& path, int line, const std::string&
   return message.str();
 }
 
-std::string QuoteForMessage(std::string_view text, std::size_t max_bytes) {
+std::string EscapeForMessage(std::string_view text, std::size_t max_bytes) {
   static constexpr char kHex[] = "0123456789abcdef";
   const std::string_view shown = text.substr(0, max_bytes);
-  std::string quoted;
-  quoted.reserve(shown.size() + 2);
-  quoted += '\'';
+  std::string escaped;
+  escaped.reserve(shown.size());
   for (const char c : shown) {
     const auto byte = static_cast<unsigned char>(c);
     if (c == '\\' || c == '\'') {
-      quoted += '\\';
-      quoted += c;
+      escaped += '\\';
+      escaped += c;
     } else if (byte >= 0x20 && byte < 0x7f) {
-      quoted += c;
+      escaped += c;
     } else {
-      quoted += "\\x";
-      quoted += kHex[byte >> 4];
-      quoted += kHex[byte & 0x0f];
+      escaped += "\\x";
+      escaped += kHex[byte >> 4];
+      escaped += kHex[byte & 0x0f];
     }
   }
-  if (shown.size() < text.size()) {
+  if (shown.size() < text.size()) escaped += "...";
+  return escaped;
+}
+
+std::string QuoteForMessage(std::string_view text, std::size_t max_bytes) {
+  std::string quoted = "'";
+  quoted += EscapeForMessage(text.substr(0, max_bytes), max_bytes);
+  if (text.size() > max_bytes) {
     quoted += "...' (";
     quoted += std::to_string(text.size());
     quoted += " bytes)";

@@ -141,7 +141,7 @@ HydroTerm ReadTerm(const Reader& reader, const Field& field) {
     // FromName parses the name and an optional speed-power suffix (Z0_U0).
     term = HydroTerm::FromName(name, 0.0);
   } catch (const InputError& e) {
-    std::string message = e.what();
+    std::string message = EscapeForMessage(e.what());
     const std::string prefix = "coefficient name '" + name + "': expected ";
     if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
     yaml::Fail(reader.path(), PositionOf(field.key_node.Mark()), field.key, message, Quoted(name));
@@ -585,7 +585,7 @@ Vessel ParseVesselYaml(const std::string& text, const std::string& path_for_mess
   } catch (const YAML::Exception& e) {
     // Typed access above checks every node first; this only guards against the unforeseen.
     Fail(path_for_messages, PositionOf(e.mark), "", "a readable vessel description",
-         "an error (" + e.msg + ")");
+         "an error (" + EscapeForMessage(e.msg) + ")");
   }
 }
 

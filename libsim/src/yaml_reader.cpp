@@ -58,9 +58,9 @@ YAML::Node LoadSingleDocument(const std::string& text, const std::string& path, 
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    Fail(path, PositionOf(e.mark), "", "valid YAML", "a syntax error (" + e.msg + ")");
+    Fail(path, PositionOf(e.mark), "", "valid YAML", "a syntax error (" + EscapeForMessage(e.msg) + ")");
   } catch (const YAML::Exception& e) {
-    Fail(path, PositionOf(e.mark), "", "valid YAML", "an error (" + e.msg + ")");
+    Fail(path, PositionOf(e.mark), "", "valid YAML", "an error (" + EscapeForMessage(e.msg) + ")");
   }
   if (documents.empty()) Fail(path, {1, 0}, "", what, "an empty document");
   if (documents.size() > 1) {

@@ -146,7 +146,7 @@ class Reader {
   const std::string& path() const { return path_; }
 
   [[noreturn]] void Fail(const Field& field, const std::string& expected) const {
-    const bool document = field.key.empty() && !field.key_node.IsDefined();
+    const bool document = field.key.empty();
     yaml::Fail(path_, field.Where(), field.key, expected,
                document ? DescribeDocument(field.value) : Describe(field.value));
   }
