@@ -139,6 +139,14 @@ planing_add_test(test_strip_waves SOURCES libsim/strip/test_strip_waves.cpp LIBS
 planing_add_test(test_strip_model SOURCES libsim/strip/test_strip_model.cpp LIBS libsim)
 planing_add_test(test_strip_calm_water SOURCES libsim/strip/test_strip_calm_water.cpp LIBS libsim)
 planing_add_test(test_fridsma_calm_water SOURCES validation/test_fridsma_calm_water.cpp LIBS libsim LABEL validation)
+if(TARGET planing_tools_common)
+  # The tools' output writer, and the tools run as processes (interrupts, a full disk).
+  planing_add_test(test_output_folder SOURCES tools/test_output_folder.cpp LIBS planing_tools_common GTest::gmock)
+  target_compile_definitions(test_output_folder PRIVATE PLANING_FIT="$<TARGET_FILE:planing-fit>"
+                             PLANING_SIMULATE="$<TARGET_FILE:planing-simulate>"
+                             PLANING_VIRTUAL_TANK="$<TARGET_FILE:planing-virtual-tank>")
+  add_dependencies(test_output_folder planing-fit planing-simulate planing-virtual-tank)
+endif()
 planing_add_test(test_input_safety SOURCES libsim/test_input_safety.cpp LIBS libfit GTest::gmock ZLIB::ZLIB)
 
 # The uncertainty engine (libsim/uncertainty): samples, the fit covariance, Monte Carlo against
