@@ -24,10 +24,17 @@ endfunction()
 # STDERR_REGEX (when given), that EXPECT_FILES exist and ABSENT_FILES do not; OUT is cleaned
 # first. SETUP / REQUIRES name ctest fixtures (a test that writes what another one reads).
 function(planing_add_cli_test name)
-  cmake_parse_arguments(ARG "" "TOOL;OUT;CODE;STDERR_REGEX;SETUP;REQUIRES" "ARGS;EXPECT_FILES;ABSENT_FILES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TOOL;OUT;CODE;STDERR_REGEX;STDERR_NOT_REGEX;CONTENT_FILE;CONTENT_REGEX;SETUP;REQUIRES"
+                        "ARGS;EXPECT_FILES;ABSENT_FILES" ${ARGN})
   set(regex_define "")
   if(DEFINED ARG_STDERR_REGEX)
-    set(regex_define "-DSTDERR_REGEX=${ARG_STDERR_REGEX}")
+    list(APPEND regex_define "-DSTDERR_REGEX=${ARG_STDERR_REGEX}")
+  endif()
+  if(DEFINED ARG_STDERR_NOT_REGEX)
+    list(APPEND regex_define "-DSTDERR_NOT_REGEX=${ARG_STDERR_NOT_REGEX}")
+  endif()
+  if(DEFINED ARG_CONTENT_FILE)
+    list(APPEND regex_define "-DCONTENT_FILE=${ARG_CONTENT_FILE}" "-DCONTENT_REGEX=${ARG_CONTENT_REGEX}")
   endif()
   # The lists stay single quoted arguments: run_and_check.cmake splits them itself.
   add_test(NAME ${name}
@@ -96,6 +103,7 @@ planing_add_test(test_fit_round_trip SOURCES libfit/test_fit_round_trip.cpp LIBS
 # fitted with a model file; the coefficient file must load in the simulator (it is run on it).
 set(tank_out ${CMAKE_CURRENT_BINARY_DIR}/cli_tank)
 planing_add_cli_test(cli.tank.linear_campaign TOOL planing-virtual-tank OUT ${tank_out} CODE 0 SETUP linear_campaign
+  STDERR_REGEX "^$"
   ARGS --quiet --matrix ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_matrix.yaml --output ${tank_out}/campaign
   EXPECT_FILES ${tank_out}/campaign/campaign.yaml ${tank_out}/campaign/runs.csv ${tank_out}/campaign/runs/R0001.csv.gz)
 planing_add_cli_test(cli.fit.linear_campaign TOOL planing-fit OUT ${tank_out}/fit CODE 0
@@ -266,3 +274,154 @@ if(PLANING_FUZZ_LIBFUZZER)
     endif()
   endforeach()
 endif()
+
+# Bad flag values, bad paths and bad trial files: exit 2 naming the flag, the path or the
+# file and what is accepted, before any work, and nothing written. Inputs made here from the
+# project's files (the vessel with a 5 deg steering gear, trial summaries with one fault each,
+# a test matrix that multiplies to 3.2e11 runs) are written into the build folder.
+set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(bad_out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/vessels/kvlcc2_mmg.yaml kvlcc2_text)
+string(REPLACE "max_angle_deg: 35" "max_angle_deg: 5" kvlcc2_text "${kvlcc2_text}")
+file(WRITE ${gen}/kvlcc2_rudder_limit_5deg.yaml "${kvlcc2_text}")
+file(READ ${PROJECT_SOURCE_DIR}/pmm_data/voyager/turning_trials_summary.yaml voyager_text)
+string(REPLACE "steady_turning_diameter_m:" "steady_turning_diamter_m:" text "${voyager_text}")
+file(WRITE ${gen}/summary_misspelt_metric.yaml "${text}")
+string(REPLACE "value: 150," "value: -150," text "${voyager_text}")
+file(WRITE ${gen}/summary_negative_diameter.yaml "${text}")
+string(REPLACE "Lpp_m: 15.10" "Lpp_m: 150" text "${voyager_text}")
+file(WRITE ${gen}/summary_length_150.yaml "${text}")
+file(WRITE ${gen}/a_file.txt "keep\n")
+file(WRITE ${gen}/user_folder/notes.txt "keep\n")
+file(WRITE ${gen}/system_file.txt "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_matrix.yaml matrix_text)
+string(REPLACE "vessel: linear_craft.yaml" "vessel: ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_craft.yaml" matrix_text "${matrix_text}")
+file(WRITE ${gen}/matrix_home/matrix.yaml "${matrix_text}")
+string(REPLACE "sampling_rate_Hz: 50" "sampling_rate_Hz: 1e9" text "${matrix_text}")
+file(WRITE ${gen}/matrix_rate_1e9.yaml "${text}")
+set(values "")
+foreach(k RANGE 1 200)
+  string(APPEND values "${k},")
+endforeach()
+string(REGEX REPLACE ",$" "" values "${values}")
+string(REPLACE "drift_deg: [-6, 6]}" "drift_deg: [${values}], heel_deg: [${values}], rudder_deg: [${values}], trim_deg: [${values}], U_mps: [${values}]}"
+       text "${matrix_text}")
+string(REPLACE "trim_deg: 4, drift_deg" "drift_deg" text "${text}")
+string(REPLACE "static_drift, U_mps: 3.0, draught_m" "static_drift, draught_m" text "${text}")
+file(WRITE ${gen}/matrix_5_lists_of_200.yaml "${text}")
+
+set(kvlcc2 ${PROJECT_SOURCE_DIR}/vessels/kvlcc2_mmg.yaml)
+set(m233 ${PROJECT_SOURCE_DIR}/vessels/model233_reference.yaml)
+set(voyager ${PROJECT_SOURCE_DIR}/pmm_data/voyager/turning_trials_summary.yaml)
+foreach(case
+    "rudder_nan|--vessel;${kvlcc2};--rudder-deg;nan|--rudder-deg: expected a rudder angle in \\(0, 90. deg .*got nan"
+    "disturb_v_nan|--vessel;${kvlcc2};--manoeuvre;disturbance;--disturb-v-mps;nan|--disturb-v-mps: expected a finite number, got nan"
+    "disturb_phi_720|--vessel;${m233};--manoeuvre;disturbance;--disturb-phi-deg;720|--disturb-phi-deg: expected a heel disturbance in \\(-80, 80\\) deg .*got 720"
+    "speed_1e-9|--vessel;${kvlcc2};--speed-mps;1e-9|--speed-mps: expected an approach speed in \\[.*\\] m/s \\(Froude number 0.01 to 5 for L = 7 m\\), got 1e-09"
+    "heading_negative|--vessel;${kvlcc2};--manoeuvre;zigzag;--rudder-deg;10;--heading-deg;-10|--heading-deg: expected a switching heading in \\(0, 180\\) deg, got -10"
+    "heading_500|--vessel;${kvlcc2};--manoeuvre;zigzag;--rudder-deg;10;--heading-deg;500|--heading-deg: expected a switching heading in \\(0, 180\\) deg, got 500"
+    "full_length_0|--vessel;${kvlcc2};--full-scale-length-m;0|--full-scale-length-m: expected a full-scale length in \\[7, 7000\\] m .*got 0"
+    "full_length_negative|--vessel;${kvlcc2};--full-scale-length-m;-320|--full-scale-length-m: expected a full-scale length in .*got -320"
+    "full_length_nan|--vessel;${kvlcc2};--full-scale-length-m;nan|--full-scale-length-m: expected a finite number, got nan"
+    "full_rho_0|--vessel;${kvlcc2};--full-scale-length-m;320;--full-scale-rho-kgpm3;0|--full-scale-rho-kgpm3: expected a water density in \\[900, 1300\\] kg/m\\^3, got 0"
+    "imo_rudder_limit_5deg|--vessel;${gen}/kvlcc2_rudder_limit_5deg.yaml;--manoeuvre;imo|--manoeuvre imo: expected a steering gear that reaches the 20 deg of the 20/20 zig-zag, got a limit of 5 deg"
+    "system_file_as_vessel|--vessel;${gen}/system_file.txt|system_file\\.txt:1: col 1: expected a mapping .*got a single text of [0-9]+ bytes")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 what)
+  string(REPLACE "|" "\\;" case_escaped "${case}")
+  string(FIND "${case}" "|" first)
+  math(EXPR rest_start "${first} + 1")
+  string(SUBSTRING "${case}" ${rest_start} -1 rest)
+  string(FIND "${rest}" "|" second)
+  string(SUBSTRING "${rest}" 0 ${second} args)
+  math(EXPR regex_start "${second} + 1")
+  string(SUBSTRING "${rest}" ${regex_start} -1 regex)
+  planing_add_cli_test(cli.simulate.bad.${what} TOOL planing-simulate OUT ${bad_out}/simulate_${what} CODE 2
+    ARGS ${args} --output ${bad_out}/simulate_${what}
+    STDERR_REGEX "${regex}" STDERR_NOT_REGEX "root:x"
+    ABSENT_FILES ${bad_out}/simulate_${what})
+endforeach()
+
+# An output path that cannot hold an output is bad input in every tool, named in the message;
+# a file in the way and a folder of somebody else's are left as they are.
+set(tool_inputs_planing-simulate --vessel ${kvlcc2})
+set(tool_inputs_planing-fit --campaign ${CMAKE_CURRENT_SOURCE_DIR}/data/campaigns/valid_small)
+set(tool_inputs_planing-virtual-tank --matrix ${gen}/matrix_home/matrix.yaml)
+set(tool_inputs_planing-compare --vessel ${m233} --full-scale-length-m 15.1 --trial-summary ${voyager})
+foreach(tool planing-simulate planing-fit planing-virtual-tank planing-compare)
+  planing_add_cli_test(cli.output.${tool}.is_a_file TOOL ${tool} OUT ${bad_out}/none CODE 2
+    ARGS ${tool_inputs_${tool}} --output ${gen}/a_file.txt
+    STDERR_REGEX "--output '[^']*a_file\\.txt': expected a folder, got a regular file, which is left as it is"
+    CONTENT_FILE ${gen}/a_file.txt CONTENT_REGEX "^keep\n$")
+  planing_add_cli_test(cli.output.${tool}.someone_elses_folder TOOL ${tool} OUT ${bad_out}/none CODE 2
+    ARGS ${tool_inputs_${tool}} --output ${gen}/user_folder --overwrite
+    STDERR_REGEX "--output '[^']*user_folder': expected a new or empty folder or a previous output of ${tool}, got a folder holding other files \\('notes\\.txt'\\), which are left as they are"
+    CONTENT_FILE ${gen}/user_folder/notes.txt CONTENT_REGEX "^keep\n$")
+  planing_add_cli_test(cli.output.${tool}.under_proc TOOL ${tool} OUT ${bad_out}/none CODE 2
+    ARGS ${tool_inputs_${tool}} --output /proc/planingkit_test
+    STDERR_REGEX "--output '/proc/planingkit_test': cannot create a folder beside it")
+  planing_add_cli_test(cli.output.${tool}.under_sys TOOL ${tool} OUT ${bad_out}/none CODE 2
+    ARGS ${tool_inputs_${tool}} --output /sys/planingkit_test
+    STDERR_REGEX "--output '/sys/planingkit_test': cannot create a folder beside it")
+endforeach()
+planing_add_cli_test(cli.output.matrix_folder_itself TOOL planing-virtual-tank OUT ${bad_out}/none CODE 2
+  ARGS --matrix ${gen}/matrix_home/matrix.yaml --output ${gen}/matrix_home --overwrite
+  STDERR_REGEX "--output '[^']*matrix_home': expected a folder that holds none of the inputs, got one that holds '[^']*matrix_home/matrix\\.yaml'"
+  EXPECT_FILES ${gen}/matrix_home/matrix.yaml)
+planing_add_cli_test(cli.output.trailing_slash TOOL planing-virtual-tank OUT ${bad_out}/slash CODE 0
+  ARGS --quiet --matrix ${gen}/matrix_home/matrix.yaml --output ${bad_out}/slash/
+  EXPECT_FILES ${bad_out}/slash/runs.csv ${bad_out}/slash/.planingkit-output)
+planing_add_cli_test(cli.fit.reference_speed_0 TOOL planing-fit OUT ${bad_out}/fit_speed CODE 2
+  ARGS --campaign ${CMAKE_CURRENT_SOURCE_DIR}/data/campaigns/valid_small --reference-speed-mps 0 --output ${bad_out}/fit_speed
+  STDERR_REGEX "--reference-speed-mps: expected a carriage speed in \\(0, 50. m/s, got 0"
+  ABSENT_FILES ${bad_out}/fit_speed)
+planing_add_cli_test(cli.tank.matrix_of_3e11_runs TOOL planing-virtual-tank OUT ${bad_out}/huge CODE 2
+  ARGS --matrix ${gen}/matrix_5_lists_of_200.yaml --output ${bad_out}/huge
+  STDERR_REGEX "matrix_5_lists_of_200\\.yaml:[0-9]+: col [0-9]+: matrix\\[2\\]: expected at most 20000 runs in the whole matrix, got a family of 3\\.2e\\+11 runs .*raise it with --limit matrix_runs="
+  ABSENT_FILES ${bad_out}/huge)
+planing_add_cli_test(cli.tank.sampling_rate_1e9 TOOL planing-virtual-tank OUT ${bad_out}/rate CODE 2
+  ARGS --matrix ${gen}/matrix_rate_1e9.yaml --output ${bad_out}/rate
+  STDERR_REGEX "sampling_rate_Hz: expected a sampling rate of at most 10000 Hz, got 1e\\+09 Hz; the limit sampling_rate_Hz = 10000 \\(raise it with --limit sampling_rate_Hz=<larger value>\\)"
+  ABSENT_FILES ${bad_out}/rate)
+foreach(case
+    "misspelt_metric|summary_misspelt_metric.yaml|metrics\\.steady_turning_diamter_m: expected a metric of the turning .*did you mean 'steady_turning_diameter_m'"
+    "negative_diameter|summary_negative_diameter.yaml|steady_turning_diameter_m\\.value: expected a positive length, got '-150'"
+    "length_150|summary_length_150.yaml|ship\\.Lpp_m: expected the length of the ship compared, 15\\.1 m \\(--full-scale-length-m, within 1 %\\), got 150 m")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 what)
+  list(GET parts 1 file)
+  list(GET parts 2 regex)
+  planing_add_cli_test(cli.compare.bad.${what} TOOL planing-compare OUT ${bad_out}/compare_${what} CODE 2
+    ARGS --vessel ${m233} --full-scale-length-m 15.1 --trial-summary ${gen}/${file} --output ${bad_out}/compare_${what}
+    STDERR_REGEX "${regex}" ABSENT_FILES ${bad_out}/compare_${what})
+endforeach()
+set_tests_properties(cli.simulate.turning_from_file PROPERTIES FIXTURES_SETUP kvlcc2_turning_track)
+planing_add_cli_test(cli.compare.turning_track_as_zigzag TOOL planing-compare OUT ${bad_out}/compare_turn_as_zigzag CODE 2
+  REQUIRES kvlcc2_turning_track
+  ARGS --vessel ${kvlcc2} --full-scale-length-m 320 --trial-track ${sim_out}/turning/turning_circle.csv --manoeuvre zigzag
+       --output ${bad_out}/compare_turn_as_zigzag
+  STDERR_REGEX "turning_circle\\.csv: expected a zig-zag .*got a track whose rudder stays on one side; a turning circle is compared with --manoeuvre turning"
+  ABSENT_FILES ${bad_out}/compare_turn_as_zigzag)
+
+# --quiet means no progress on stderr, in every tool.
+planing_add_cli_test(cli.quiet.simulate TOOL planing-simulate OUT ${bad_out}/quiet_sim CODE 0
+  ARGS --quiet --vessel ${kvlcc2} --manoeuvre stability --output ${bad_out}/quiet_sim STDERR_REGEX "^$")
+planing_add_cli_test(cli.quiet.compare TOOL planing-compare OUT ${bad_out}/quiet_compare CODE 0
+  ARGS --quiet --vessel ${m233} --full-scale-length-m 15.1 --trial-summary ${voyager} --output ${bad_out}/quiet_compare
+  STDERR_REGEX "^$")
+planing_add_cli_test(cli.quiet.fit TOOL planing-fit OUT ${bad_out}/quiet_fit CODE 0 REQUIRES linear_campaign
+  ARGS --quiet --campaign ${tank_out}/campaign --model ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_model.yaml
+       --output ${bad_out}/quiet_fit STDERR_REGEX "^$")
+
+# Sweeps keep their finished values; a failed value names itself, what diverged and why.
+planing_add_cli_test(cli.simulate.sweep_third_value_diverges TOOL planing-simulate OUT ${bad_out}/sweep_nr CODE 3
+  ARGS --vessel ${m233} --rudder-deg 20 --sweep hull.Nr.scale=1,2,-1e6 --output ${bad_out}/sweep_nr
+  STDERR_REGEX "sweep value failed: hull\\.Nr\\.scale = -1e\\+06: turning_circle: simulation diverged at t = [^:]+ after the execute: the yaw rate r reached .*check the yaw damping \\(Nr\\).*1 of 3 sweep values failed"
+  STDERR_NOT_REGEX "speed ran away"
+  EXPECT_FILES ${bad_out}/sweep_nr/metrics.json
+  CONTENT_FILE ${bad_out}/sweep_nr/sweep.csv CONTENT_REGEX "^hull\\.Nr\\.scale,status,[^\n]*\n1,ok,[^\n]*\n2,ok,[^\n]*\n-1000000,failed,nan")
+planing_add_cli_test(cli.simulate.sweep_stiff_roll_damping TOOL planing-simulate OUT ${bad_out}/sweep_kappa CODE 3
+  ARGS --vessel ${m233} --rudder-deg 20 --sweep damping.kappa_roll=0.4,1e12 --output ${bad_out}/sweep_kappa
+  STDERR_REGEX "sweep value failed: damping\\.kappa_roll = 1e\\+12: turning_circle: simulation failed .*step size .*stiff"
+  STDERR_NOT_REGEX "speed ran away"
+  CONTENT_FILE ${bad_out}/sweep_kappa/sweep.csv CONTENT_REGEX "\n0\\.4,ok,[^\n]*\n1e\\+12,failed")

@@ -1,6 +1,7 @@
 # Runs COMMAND (a ;-list) and checks its exit code (EXPECT_CODE), that its stderr matches
-# STDERR_REGEX when given, and that every file in EXPECT_FILES exists afterwards and every
-# file in ABSENT_FILES does not.
+# STDERR_REGEX and does not match STDERR_NOT_REGEX when given, that every file in
+# EXPECT_FILES exists afterwards and every file in ABSENT_FILES does not, and that
+# CONTENT_FILE (when given) matches CONTENT_REGEX.
 file(REMOVE_RECURSE ${CLEAN_DIR})
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code STREQUAL EXPECT_CODE)
@@ -8,6 +9,9 @@ if(NOT code STREQUAL EXPECT_CODE)
 endif()
 if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
   message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}':\n${err}")
+endif()
+if(DEFINED STDERR_NOT_REGEX AND err MATCHES "${STDERR_NOT_REGEX}")
+  message(FATAL_ERROR "stderr matches '${STDERR_NOT_REGEX}', which it must not:\n${err}")
 endif()
 foreach(f IN LISTS EXPECT_FILES)
   if(NOT EXISTS ${f})
@@ -19,3 +23,9 @@ foreach(f IN LISTS ABSENT_FILES)
     message(FATAL_ERROR "output ${f} should not exist")
   endif()
 endforeach()
+if(DEFINED CONTENT_FILE)
+  file(READ ${CONTENT_FILE} content)
+  if(NOT content MATCHES "${CONTENT_REGEX}")
+    message(FATAL_ERROR "${CONTENT_FILE} does not match '${CONTENT_REGEX}':\n${content}")
+  endif()
+endif()
