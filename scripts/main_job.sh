@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the bundled data: fit the bundled campaign, simulate the standard
 # manoeuvres with the fitted model, compare with the trials. Steps whose tools do not exist
-# yet say so.
+# yet say so. Each tool replaces its own previous output (--overwrite) and refuses any other
+# folder, so a rerun refreshes output/ and never deletes anything else.
 set -euo pipefail
 build_dir="${1:-build}"
 out_dir="${PLANING_OUTPUT_DIR:-output}"
@@ -12,17 +13,17 @@ step() { printf '\n== %s\n' "$*"; }
 
 step "1/3 fit the bundled captive-test campaign (pmm_data/model233, synthetic)"
 "$tools/planing-fit" --campaign pmm_data/model233/campaign --model pmm_data/model233/fit_model.yaml \
-  --base-vessel vessels/model233_reference.yaml --output "$out_dir/model233_fit"
+  --base-vessel vessels/model233_reference.yaml --output "$out_dir/model233_fit" --overwrite
 echo "coefficients: $out_dir/model233_fit/coefficients.yaml; report: $out_dir/model233_fit/report.md"
 
 step "2/3 simulate the standard manoeuvres (IMO set)"
 "$tools/planing-simulate" --vessel "$out_dir/model233_fit/coefficients.yaml" --manoeuvre imo \
-  --output "$out_dir/model233_fitted_imo"
+  --output "$out_dir/model233_fitted_imo" --overwrite
 "$tools/planing-simulate" --vessel "$out_dir/model233_fit/coefficients.yaml" --manoeuvre reverse-spiral \
-  --rudder-deg 30 --output "$out_dir/model233_fitted_spiral"
+  --rudder-deg 30 --output "$out_dir/model233_fitted_spiral" --overwrite
 "$tools/planing-simulate" --vessel vessels/kvlcc2_mmg.yaml --manoeuvre imo --speed-kn 15.5 \
-  --full-scale-length-m 320 --output "$out_dir/kvlcc2_imo"
-"$tools/planing-simulate" --vessel vessels/mariner.yaml --manoeuvre imo --output "$out_dir/mariner_imo"
+  --full-scale-length-m 320 --output "$out_dir/kvlcc2_imo" --overwrite
+"$tools/planing-simulate" --vessel vessels/mariner.yaml --manoeuvre imo --output "$out_dir/mariner_imo" --overwrite
 for case in model233_fitted_imo kvlcc2_imo mariner_imo; do
   printf '%s: IMO MSC.137(76) ' "$case"
   grep -o '"all_pass": [a-z]*' "$out_dir/$case/metrics.json" || true
@@ -43,13 +44,13 @@ step "3/3 compare with full-scale trials"
 # The one trial metric admits one calibrated parameter: the nozzles' steering effectiveness.
 "$tools/planing-compare" --vessel "$out_dir/model233_fit/coefficients.yaml" --full-scale-length-m 15.1 \
   --trial-summary pmm_data/voyager/turning_trials_summary.yaml \
-  --calibrate waterjets.steering_effectiveness=0.1:1.5 --output "$out_dir/voyager_comparison"
+  --calibrate waterjets.steering_effectiveness=0.1:1.5 --output "$out_dir/voyager_comparison" --overwrite
 # KVLCC2 (MMG set, 1:45.7) against the MARIN free-running 35 deg starboard turn, when the
 # reference data are beside the repository.
 marin=../shared/refdata/kvlcc2_marin_freerunning/MARIN_FREE_KVLCC2_tc_-35_m.dat
 if [ -f "$marin" ]; then
   "$tools/planing-compare" --vessel vessels/kvlcc2_mmg.yaml --full-scale-length-m 320 \
-    --trial-track "$marin" --format marin --output "$out_dir/kvlcc2_marin_comparison"
+    --trial-track "$marin" --format marin --output "$out_dir/kvlcc2_marin_comparison" --overwrite
 else
   echo "skipped the MARIN KVLCC2 comparison: $marin is absent"
 fi
