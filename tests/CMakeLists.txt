@@ -425,3 +425,19 @@ planing_add_cli_test(cli.simulate.sweep_stiff_roll_damping TOOL planing-simulate
   STDERR_REGEX "sweep value failed: damping\\.kappa_roll = 1e\\+12: turning_circle: simulation failed .*step size .*stiff"
   STDERR_NOT_REGEX "speed ran away"
   CONTENT_FILE ${bad_out}/sweep_kappa/sweep.csv CONTENT_REGEX "\n0\\.4,ok,[^\n]*\n1e\\+12,failed")
+
+# A run that fails after its output was started leaves the previous output as it was and
+# says so: a KVLCC2 whose yaw damping Nr is made a million times its size with the wrong
+# sign diverges in the turn.
+file(READ ${PROJECT_SOURCE_DIR}/vessels/kvlcc2_mmg.yaml kvlcc2_bundled)
+string(REPLACE "    Nr: -0.049" "    Nr: 49000.0" text "${kvlcc2_bundled}")
+file(WRITE ${gen}/kvlcc2_diverging_yaw.yaml "${text}")
+planing_add_cli_test(cli.output.previous_output_for_a_failed_run TOOL planing-simulate OUT ${bad_out}/previous CODE 0
+  SETUP previous_simulate_output
+  ARGS --quiet --vessel ${kvlcc2} --manoeuvre stability --output ${bad_out}/previous)
+planing_add_cli_test(cli.output.a_failed_run_leaves_the_previous_output TOOL planing-simulate OUT ${bad_out}/none CODE 3
+  REQUIRES previous_simulate_output
+  ARGS --vessel ${gen}/kvlcc2_diverging_yaw.yaml --manoeuvre turning --output ${bad_out}/previous --overwrite
+  STDERR_REGEX "numerical failure: turning_circle: simulation diverged .*the yaw rate r reached.*\nplaning-simulate: nothing was written: '[^']*previous' is as it was"
+  ABSENT_FILES ${bad_out}/previous/turning_circle.csv
+  CONTENT_FILE ${bad_out}/previous/metrics.json CONTENT_REGEX "\"manoeuvre\": \"stability\"")
