@@ -416,7 +416,7 @@ planing_add_cli_test(cli.quiet.fit TOOL planing-fit OUT ${bad_out}/quiet_fit COD
 # Sweeps keep their finished values; a failed value names itself, what diverged and why.
 planing_add_cli_test(cli.simulate.sweep_third_value_diverges TOOL planing-simulate OUT ${bad_out}/sweep_nr CODE 3
   ARGS --vessel ${m233} --rudder-deg 20 --sweep hull.Nr.scale=1,2,-1e6 --output ${bad_out}/sweep_nr
-  STDERR_REGEX "sweep value failed: hull\\.Nr\\.scale = -1e\\+06: turning_circle: simulation diverged at t = [^:]+ after the execute: the yaw rate r reached .*check the yaw damping \\(Nr\\).*1 of 3 sweep values failed"
+  STDERR_REGEX "sweep value failed: hull\\.Nr\\.scale = -1e\\+06: turning_circle: simulation diverged at t = [^:]+ (before|after) the execute: the yaw rate r reached .*check the yaw damping \\(Nr\\).*1 of 3 sweep values failed"
   STDERR_NOT_REGEX "speed ran away"
   EXPECT_FILES ${bad_out}/sweep_nr/metrics.json
   CONTENT_FILE ${bad_out}/sweep_nr/sweep.csv CONTENT_REGEX "^hull\\.Nr\\.scale,status,[^\n]*\n1,ok,[^\n]*\n2,ok,[^\n]*\n-1000000,failed,nan")

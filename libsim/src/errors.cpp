@@ -16,14 +16,14 @@ std::string LocatedMessage(const std::string& path, int line, const std::string&
   return message.str();
 }
 
-std::string EscapeForMessage(std::string_view text, std::size_t max_bytes) {
+std::string EscapeForMessage(std::string_view text, std::size_t max_bytes, bool escape_quotes) {
   static constexpr char kHex[] = "0123456789abcdef";
   const std::string_view shown = text.substr(0, max_bytes);
   std::string escaped;
   escaped.reserve(shown.size());
   for (const char c : shown) {
     const auto byte = static_cast<unsigned char>(c);
-    if (c == '\\' || c == '\'') {
+    if (escape_quotes && (c == '\\' || c == '\'')) {
       escaped += '\\';
       escaped += c;
     } else if (byte >= 0x20 && byte < 0x7f) {
@@ -40,7 +40,7 @@ std::string EscapeForMessage(std::string_view text, std::size_t max_bytes) {
 
 std::string QuoteForMessage(std::string_view text, std::size_t max_bytes) {
   std::string quoted = "'";
-  quoted += EscapeForMessage(text.substr(0, max_bytes), max_bytes);
+  quoted += EscapeForMessage(text.substr(0, max_bytes), max_bytes, true);
   if (text.size() > max_bytes) {
     quoted += "...' (";
     quoted += std::to_string(text.size());

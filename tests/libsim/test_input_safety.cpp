@@ -239,7 +239,7 @@ TEST_F(InputSafety, TrialSummariesNameKnownMetricsWithSensibleValues) {
   EXPECT_EQ(ReadTrialSummary(Write("c.yaml", head + "  steady_turning_diameter_m: {value: 150, uncertainty: 15}\n")).metrics.size(), 1u);
   const auto zigzag = TrialMetricNames("zigzag");
   EXPECT_THAT(zigzag, testing::Contains("overshoot_1_deg"));
-  EXPECT_THAT(zigzag, testing::Contains("initial_turning_time_s"));
+  EXPECT_THAT(zigzag, testing::Contains("period_s"));
 }
 
 Track StraightThen(const std::vector<double>& rudder_deg) {

@@ -50,8 +50,10 @@ inline constexpr std::size_t kMaxQuotedBytes = 80;
 /// file therefore never sends terminal control sequences and never grows beyond a line.
 std::string QuoteForMessage(std::string_view text, std::size_t max_bytes = kMaxQuotedBytes);
 
-/// The same escaping without the quotes, for a message of another library (yaml-cpp) that
-/// may hold bytes of the file; cut at `max_bytes` and marked "...".
-std::string EscapeForMessage(std::string_view text, std::size_t max_bytes = 4 * kMaxQuotedBytes);
+/// Bytes outside printable ASCII as \xNN, without quotes, for a message of another library
+/// (yaml-cpp) or reader that may hold bytes of the file; cut at `max_bytes` and marked "...".
+/// With `escape_quotes` a backslash and a quote are escaped too (as QuoteForMessage does).
+std::string EscapeForMessage(std::string_view text, std::size_t max_bytes = 4 * kMaxQuotedBytes,
+                             bool escape_quotes = false);
 
 }  // namespace libsim
