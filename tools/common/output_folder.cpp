@@ -112,7 +112,12 @@ void FlushFolder(const std::string& folder) {
 // and the folder itself; anything it does not list stays. Returns what could not be removed.
 std::string RemovePreviousOutput(const fs::path& folder) {
   const Marker marker = ReadMarker(folder, kOutputMarker);
-  std::vector<std::string> listed(marker.entries.begin(), marker.entries.end());
+  // Only entries the folder really holds: a marker edited to list "../x" must not reach
+  // outside it.
+  std::vector<std::string> listed;
+  for (const auto& entry : Entries(folder)) {
+    if (entry != kOutputMarker && marker.entries.count(entry) != 0) listed.push_back(entry);
+  }
   listed.push_back(kOutputMarker);
   std::sort(listed.begin(), listed.end(), [](const std::string& a, const std::string& b) { return a > b; });
   std::string left;
@@ -279,15 +284,22 @@ void OutputFolder::CheckTarget(bool at_commit) const {
                        "; write the output elsewhere" + when);
     }
   }
-  const std::vector<std::string> entries = Entries(target_);
-  if (entries.empty()) return;
+  // The top level first: a folder without the marker is refused without walking its tree
+  // (--output /usr must not read all of /usr).
+  std::vector<std::string> top;
+  for (fs::directory_iterator it(target_, error), end; !error && it != end; it.increment(error)) {
+    top.push_back(it->path().filename().string());
+  }
+  if (top.empty()) return;
+  std::sort(top.begin(), top.end());
   const Marker marker = ReadMarker(target_, kOutputMarker);
   if (marker.tool.empty()) {
     throw InputError(shown + ": expected a new or empty folder or a previous output of " + tool_ +
-                     ", got a folder holding other files (" + Shown(entries.front()) +
-                     (entries.size() > 1 ? " and " + std::to_string(entries.size() - 1) + " more" : std::string()) +
+                     ", got a folder holding other files (" + Shown(top.front()) +
+                     (top.size() > 1 ? " and " + std::to_string(top.size() - 1) + " more" : std::string()) +
                      "), which are left as they are; choose another folder" + when);
   }
+  const std::vector<std::string> entries = Entries(target_);
   if (marker.tool != tool_) {
     throw InputError(shown + ": expected a new or empty folder or a previous output of " + tool_ +
                      ", got an output of " + QuoteForMessage(marker.tool) + ", which is left as it is; choose another folder" +
