@@ -131,6 +131,16 @@ TEST_F(OutputFolderTest, NothingTheToolDidNotWriteIsEverDeleted) {
   for (const auto& e : Entries()) EXPECT_THAT(e, testing::Not(HasSubstr("planingkit-staging"))) << e;
 }
 
+TEST_F(OutputFolderTest, AMarkerListingPathsOutsideItsFolderDeletesNothingThere) {
+  fs::create_directories(dir_ / "out");
+  std::ofstream(dir_ / "victim.txt") << "keep";
+  std::ofstream(dir_ / "out/result.txt") << "old";
+  std::ofstream(dir_ / "out/.planingkit-output") << "tool planing-test\nentry result.txt\nentry ../victim.txt\n";
+  WriteOutput((dir_ / "out").string(), "new", true);
+  EXPECT_EQ(Slurp(dir_ / "victim.txt"), "keep");
+  EXPECT_EQ(Slurp(dir_ / "out/result.txt"), "new");
+}
+
 TEST_F(OutputFolderTest, TheCurrentFolderEmptyPathsAndTheRootAreRefused) {
   fs::create_directories(dir_ / "here");
   fs::current_path(dir_ / "here");
