@@ -11,6 +11,7 @@ add_test(NAME packaging.consumer
                  -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
                  -DPREFIX=${prefix}
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 "-DSANITIZE_FLAGS=$<$<BOOL:${PLANING_SANITIZE}>:-fsanitize=address,undefined>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_consumer.cmake)
 set_tests_properties(packaging.consumer PROPERTIES FIXTURES_REQUIRED installed_tree
                                                    LABELS packaging TIMEOUT 300)

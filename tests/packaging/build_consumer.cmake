@@ -4,6 +4,10 @@ foreach(step IN ITEMS configure build run)
   if(step STREQUAL "configure")
     set(cmd ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR} -DCMAKE_PREFIX_PATH=${PREFIX}
             -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
+    # A sanitizer build installs instrumented libraries: the consumer links the runtime too.
+    if(SANITIZE_FLAGS)
+      list(APPEND cmd "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
+    endif()
   elseif(step STREQUAL "build")
     set(cmd ${CMAKE_COMMAND} --build ${BINARY_DIR})
   else()
