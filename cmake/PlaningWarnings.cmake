@@ -26,4 +26,15 @@ function(planing_configure_target target)
     target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  # A libFuzzer build (Clang) instruments every target for coverage, so that the fuzzer sees
+  # the readers' branches and not only its own harness, and under AddressSanitizer and
+  # UndefinedBehaviorSanitizer unless PLANING_SANITIZE already adds them.
+  if(PLANING_FUZZ_LIBFUZZER)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    if(NOT PLANING_SANITIZE)
+      target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+      target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+      target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    endif()
+  endif()
 endfunction()

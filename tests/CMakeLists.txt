@@ -266,12 +266,8 @@ if(PLANING_FUZZ_LIBFUZZER)
     target_compile_definitions(fuzz_${target} PRIVATE PLANING_FUZZ_TARGET="${target}"
                                PLANING_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     planing_configure_target(fuzz_${target})
-    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    # The libraries are instrumented by planing_configure_target; this adds libFuzzer's main.
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
-    if(NOT PLANING_SANITIZE)
-      target_compile_options(fuzz_${target} PRIVATE -fsanitize=address,undefined)
-      target_link_options(fuzz_${target} PRIVATE -fsanitize=address,undefined)
-    endif()
   endforeach()
 endif()
 
