@@ -63,8 +63,8 @@ std::vector<DivergenceCheck> DivergenceChecks(double approach_speed, double leng
   const double rate = kRunawayRateFactor * std::max(approach_speed, std::sqrt(kGravity * length)) / length;
   const double to_deg = RadToDeg(1.0);
   return {
-      {3, kCapsizeHeel, "the heel phi", "deg", to_deg, "80 deg, a capsize", "check GM, the roll damping and the K terms"},
-      {4, kPitchPoleTrim, "the trim theta", "deg", to_deg, "60 deg", "check the M terms and the longitudinal restoring"},
+      {3, kCapsizeHeel, "the heel phi", "deg", to_deg, "the craft capsized", "check GM, the roll damping and the K terms"},
+      {4, kPitchPoleTrim, "the trim theta", "deg", to_deg, "the craft pitch-poled", "check the M terms and the longitudinal restoring"},
       {6, kRunawaySpeedFactor * speed, "the surge velocity u", "m/s", 1.0, "5 times the approach speed",
        "check resistance and thrust (the X terms and the propulsion)"},
       {7, kRunawaySpeedFactor * speed, "the sway velocity v", "m/s", 1.0, "5 times the approach speed",
@@ -397,7 +397,7 @@ class Runner {
     std::ostringstream s;
     s.precision(4);
     s << "simulation diverged " << When(t) << ": " << c.what << " reached " << x(c.component) * c.to_unit << " "
-      << c.unit << " (limit " << c.limit * c.to_unit << " " << c.unit << ", " << c.limit_text << ", at an approach speed of "
+      << c.unit << " (limit " << c.limit * c.to_unit << " " << c.unit << ": " << c.limit_text << "; approach speed "
       << speed_ << " m/s); state: " << DescribeState(x) << "; " << c.hint;
     throw RunFailure(s.str());
   }
