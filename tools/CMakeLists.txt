@@ -22,6 +22,6 @@ planing_configure_target(planing-compare)
 install(TARGETS planing-compare RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(planing-merge merge/main.cpp)
-target_link_libraries(planing-merge PRIVATE libsim Boost::program_options)
+target_link_libraries(planing-merge PRIVATE planing_tools_common libsim Boost::program_options)
 planing_configure_target(planing-merge)
 install(TARGETS planing-merge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,14 +8,24 @@
 #include <string>
 #include <vector>
 
+#include "common/exit_codes.hpp"
+#include "common/options.hpp"
+#include "common/output_folder.hpp"
 #include "libsim/errors.hpp"
 #include "libsim/table_io.hpp"
 #include "libsim/uncertainty/propagation.hpp"
 
 namespace po = boost::program_options;
+namespace tools = planing::tools;
+
+namespace {
+constexpr const char* kTool = "planing-merge";
+}  // namespace
 
 int main(int argc, char** argv) {
+  tools::InstallInterruptHandling(kTool);
   try {
+    tools::CommonOptions common;
     std::vector<std::string> shards;
     std::string output;
     po::options_description opts(
@@ -25,6 +35,7 @@ int main(int argc, char** argv) {
         "plots, equal byte for byte to the outputs of the same study run in one process. Shards of\n"
         "different studies, a missing shard or a shard given twice are refused.\n\nOptions");
     opts.add_options()("help,h", "this text")("output", po::value(&output), "folder of the merged report (created if missing)");
+    tools::AddCommonOptions(opts, &common);
     po::options_description hidden;
     hidden.add_options()("shard-dir", po::value(&shards)->composing(), "shard folders");
     po::positional_options_description positional;
@@ -35,9 +46,10 @@ int main(int argc, char** argv) {
     po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
     po::notify(vm);
     if (vm.count("help") || argc == 1) {
-      std::cout << opts << "\nExit codes: 0 done, 2 bad input, 4 internal error.\n";
+      std::cout << opts << "\n" << tools::ExitCodeHelp();
       return 0;
     }
+    tools::ApplyCommonOptions(common);
     if (shards.empty()) throw libsim::InputError("expected one or more shard folders, got none (see --help)");
     if (output.empty()) throw libsim::InputError("--output: expected the folder of the merged report, got none");
     double bytes = 0.0;
@@ -55,18 +67,12 @@ int main(int argc, char** argv) {
     for (const auto& dir : shards) parts.push_back(libsim::ReadShard(dir));
     const libsim::StudyResults merged = libsim::MergeShards(parts, shards);
     const auto files = libsim::StudyReportFiles(merged);
-    std::filesystem::create_directories(output);
-    for (const auto& f : files) libsim::WriteFileAtomically((std::filesystem::path(output) / f.name).string(), f.content);
-    std::fprintf(stderr, "planing-merge: merged %zu shards (%ld samples); wrote %s\n", shards.size(), merged.samples, output.c_str());
+    tools::OutputFolder folder(output, kTool, {"--output", common.overwrite, shards});
+    for (const auto& f : files) libsim::WriteFileAtomically(folder.Path(f.name), f.content);
+    folder.Commit();
+    tools::Progress("planing-merge: merged %zu shards (%ld samples); wrote %s", shards.size(), merged.samples, output.c_str());
     return 0;
-  } catch (const libsim::InputError& e) {
-    std::fprintf(stderr, "planing-merge: input error: %s\n", e.what());
-    return 2;
-  } catch (const po::error& e) {
-    std::fprintf(stderr, "planing-merge: input error: %s (see --help)\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "planing-merge: internal error: %s\n", e.what());
-    return 4;
+  } catch (...) {
+    return tools::ReportFailure(kTool);
   }
 }
