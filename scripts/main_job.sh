@@ -35,7 +35,7 @@ echo "plots and time series in $out_dir/*/ (*.svg, *.csv); metrics in metrics.js
 # first-order estimate beside it and every coefficient's share of every metric's variance.
 "$tools/planing-simulate" --vessel "$out_dir/model233_fit/coefficients.yaml" --manoeuvre imo \
   --monte-carlo 100 --covariance "$out_dir/model233_fit/fit_summary.json" --seed 1 \
-  --output "$out_dir/model233_fitted_imo_uncertainty"
+  --output "$out_dir/model233_fitted_imo_uncertainty" --overwrite
 echo "uncertainty: $out_dir/model233_fitted_imo_uncertainty/uncertainty.md (distribution.json, sensitivity.json, *_band.svg)"
 
 step "3/3 compare with full-scale trials"
