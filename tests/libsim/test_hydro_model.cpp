@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "libsim/core/conventions.hpp"
 #include "libsim/core/errors.hpp"
@@ -205,7 +206,7 @@ TEST(TermListEvaluator, EqualsForcesAndAddedMassBitForBitAndSeesNewCoefficients)
       m.phi = d(rng);
       const HydroCondition c{0.08 + 0.01 * d(rng), DegToRad(4.0) + 0.1 * d(rng)};
       Vector6 forces;
-      Matrix6 added;
+      Matrix6 added = Matrix6::Zero();
       evaluator.Evaluate(m, c, &forces, &added);
       for (int k = 0; k < 6; ++k) EXPECT_EQ(forces(k), model.Forces(m, c)(k)) << k;
       const Matrix6 expected = model.AddedMass(m, c);
@@ -218,11 +219,33 @@ TEST(TermListEvaluator, EqualsForcesAndAddedMassBitForBitAndSeesNewCoefficients)
     m.nu << 3.1, 0.1, 0.0, 0.0, 0.0, 0.05;
     const HydroCondition c{0.08, DegToRad(4.0)};
     Vector6 forces;
-    Matrix6 added;
+    Matrix6 added = Matrix6::Zero();
     evaluator.Evaluate(m, c, &forces, &added);
     EXPECT_EQ(forces(1), model.Forces(m, c)(1));
     EXPECT_NE(forces(1), 0.0);
   }
+}
+
+TEST(TermListEvaluator, AModelWithMoreDistinctPowersThanTheInlineBufferGivesTheSameBits) {
+  // Y v^k for k = 1..40 with their prime speed powers 2 - k and N r^k likewise: 160 distinct
+  // powers, past the evaluator's inline buffer, in terms that alternate between the channels.
+  std::vector<HydroTerm> terms;
+  for (int k = 1; k <= 40; ++k) {
+    terms.push_back(HydroTerm::FromName("Y" + std::string(static_cast<std::size_t>(k), 'v'), -1.0 / k));
+    terms.push_back(HydroTerm::FromName("N" + std::string(static_cast<std::size_t>(k), 'r'), 0.5 / k));
+  }
+  const HydroModel model({3.0, 0.08, 0.0}, terms);
+  const TermListEvaluator evaluator(model);
+  HydroMotion m;
+  m.nu << 2.9, 0.4, 0.0, 0.0, 0.0, -0.3;
+  const HydroCondition c{0.08, 0.0};
+  Vector6 forces;
+  Matrix6 added = Matrix6::Zero();
+  evaluator.Evaluate(m, c, &forces, &added);
+  const Vector6 expected = model.Forces(m, c);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(forces(k), expected(k)) << k;
+  EXPECT_NE(forces(kForceY), 0.0);
+  EXPECT_NE(forces(kMomentN), 0.0);
 }
 
 TEST(HydroModel, PureYawGivesExactlyTheDerivativeForcesAndNoAddedMassCoriolis) {

@@ -331,70 +331,110 @@ Matrix6 HydroModel::AddedMass(const HydroMotion& motion, const HydroCondition& c
 
 void HydroModel::Evaluate(const HydroMotion& motion, const HydroCondition& condition, Vector6* forces,
                           Matrix6* added_mass) const {
+  added_mass->setZero();
   TermListEvaluator(*this).Evaluate(motion, condition, forces, added_mass);
 }
 
 TermListEvaluator::TermListEvaluator(const HydroModel& model) : model_(&model) {
+  std::vector<Term> by_model_order;
   for (const auto& t : model.terms()) {
     Term term;
     term.term = &t;
     term.channel = static_cast<int>(t.channel);
     term.acceleration = t.AccelerationIndex();
     term.speed_power = t.speed_power;
-    term.first_factor = static_cast<int>(factors_.size());
+    term.speed_power_slot = SlotOf(Power{-1, t.speed_power, false});
+    term.first_factor = static_cast<int>(factor_slots_.size());
     for (const auto& f : t.monomial) {
       // The acceleration factor of an acceleration term is its column of M_A, not a
       // multiplier (HydroModel::MotionFactor with skip_acceleration); a force term has none.
       if (IsAcceleration(f.variable)) continue;
-      factors_.push_back(Factor{static_cast<int>(f.variable), f.power, f.absolute});
+      factor_slots_.push_back(SlotOf(Power{static_cast<int>(f.variable), f.power, f.absolute}));
     }
-    term.factor_count = static_cast<int>(factors_.size()) - term.first_factor;
+    term.factor_count = static_cast<int>(factor_slots_.size()) - term.first_factor;
     const ConditionBasis& first = t.basis.front();
     term.constant_basis = t.basis.size() == 1 && first.speed == 0 && first.draught == 0 && first.trim == 0;
-    terms_.push_back(term);
+    by_model_order.push_back(term);
   }
+  // A stable grouping: within a channel the terms keep the model's order, so each channel's
+  // sum adds the same products in the same order as HydroModel::Forces.
+  for (int c = 0; c < 6; ++c) {
+    for (const Term& t : by_model_order) {
+      if (t.acceleration < 0 && t.channel == c) terms_.push_back(t);
+    }
+    const int end = static_cast<int>(terms_.size());
+    if (end > force_terms_) channels_.push_back({c, end});
+    force_terms_ = end;
+  }
+  for (const Term& t : by_model_order) {
+    if (t.acceleration >= 0) terms_.push_back(t);
+  }
+}
+
+int TermListEvaluator::SlotOf(const Power& power) {
+  const auto at = std::find(powers_.begin(), powers_.end(), power);
+  if (at != powers_.end()) return static_cast<int>(at - powers_.begin());
+  powers_.push_back(power);
+  return static_cast<int>(powers_.size()) - 1;
 }
 
 void TermListEvaluator::Evaluate(const HydroMotion& motion, const HydroCondition& condition, Vector6* forces,
                                  Matrix6* added_mass) const {
   const ReferenceCondition& reference = model_->reference();
   const double speed = SpeedForTerms(motion, reference);
-  // The motion variables once (VariableValue of each), and their absolute values.
+  // The motion variables once (VariableValue of each).
   std::array<double, 14> value{};
   for (int i = 0; i < 6; ++i) value[static_cast<std::size_t>(i)] = motion.nu(i);
   if (reference.surge_is_perturbation) value[kSurge] = motion.nu(kSurge) - reference.speed;
   value[static_cast<std::size_t>(MotionVariable::kSteeringAngle)] = motion.delta;
   value[static_cast<std::size_t>(MotionVariable::kHeelAngle)] = motion.phi;
-  std::array<double, 14> magnitude{};
-  for (std::size_t i = 0; i < value.size(); ++i) magnitude[i] = std::abs(value[i]);
-  forces->setZero();
-  added_mass->setZero();
-  for (const Term& t : terms_) {
+  // Every power the terms use, once: IntegerPower of each, so each product below multiplies
+  // the same numbers as HydroModel::MotionFactor. A model with more distinct powers than the
+  // buffer holds (none bundled comes near) allocates.
+  constexpr std::size_t kInlinePowers = 48;
+  std::array<double, kInlinePowers> inline_powers;
+  std::vector<double> more_powers;
+  double* power = inline_powers.data();
+  if (powers_.size() > kInlinePowers) {
+    more_powers.resize(powers_.size());
+    power = more_powers.data();
+  }
+  for (std::size_t k = 0; k < powers_.size(); ++k) {
+    const Power& p = powers_[k];
+    const double x = p.variable < 0 ? speed : value[static_cast<std::size_t>(p.variable)];
+    power[k] = IntegerPower(p.absolute ? std::abs(x) : x, p.power);
+  }
+  const auto coefficient_of = [&](const Term& t) {
     const HydroTerm& term = *t.term;
+    // The constant basis "1" is exactly 1 (IntegerPower of exponent 0): 0 + c * 1 is c, but
+    // for the sign of a zero, which no sum below can show.
+    if (t.constant_basis) return 0.0 + term.coefficients.front() * 1.0;
     double coefficient = 0.0;
-    if (t.constant_basis) {
-      // The constant basis "1" is exactly 1 (IntegerPower of exponent 0).
-      coefficient += term.coefficients.front() * 1.0;
-    } else {
-      for (std::size_t b = 0; b < term.basis.size(); ++b) {
-        const ConditionBasis& basis = term.basis[b];
-        coefficient += term.coefficients[b] *
-                       (IntegerPower(speed - reference.speed, basis.speed) *
-                        IntegerPower(condition.draught - reference.draught, basis.draught) *
-                        IntegerPower(condition.trim - reference.trim, basis.trim));
-      }
+    for (std::size_t b = 0; b < term.basis.size(); ++b) {
+      const ConditionBasis& basis = term.basis[b];
+      coefficient += term.coefficients[b] *
+                     (IntegerPower(speed - reference.speed, basis.speed) *
+                      IntegerPower(condition.draught - reference.draught, basis.draught) *
+                      IntegerPower(condition.trim - reference.trim, basis.trim));
     }
-    double factor = IntegerPower(speed, t.speed_power);
-    const Factor* f = factors_.data() + t.first_factor;
-    for (int k = 0; k < t.factor_count; ++k, ++f) {
-      const auto v = static_cast<std::size_t>(f->variable);
-      factor *= IntegerPower(f->absolute ? magnitude[v] : value[v], f->power);
-    }
-    if (t.acceleration < 0) {
-      (*forces)(t.channel) += coefficient * factor;
-    } else {
-      (*added_mass)(t.channel, t.acceleration) -= coefficient * factor;
-    }
+    return coefficient;
+  };
+  const auto motion_factor_of = [&](const Term& t) {
+    double factor = power[t.speed_power_slot];
+    const int* slot = factor_slots_.data() + t.first_factor;
+    for (int k = 0; k < t.factor_count; ++k) factor *= power[slot[k]];
+    return factor;
+  };
+  forces->setZero();
+  const Term* t = terms_.data();
+  for (const ChannelRange& channel : channels_) {
+    // The channel's sum in a register, from 0 as the model's forces start.
+    double sum = 0.0;
+    for (const Term* end = terms_.data() + channel.end; t != end; ++t) sum += coefficient_of(*t) * motion_factor_of(*t);
+    (*forces)(channel.channel) = sum;
+  }
+  for (const Term* end = terms_.data() + terms_.size(); t != end; ++t) {
+    (*added_mass)(t->channel, t->acceleration) -= coefficient_of(*t) * motion_factor_of(*t);
   }
 }
 

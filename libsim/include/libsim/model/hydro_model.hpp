@@ -231,13 +231,16 @@ class HydroModel {
 /// factors, whether the condition basis is the constant "1") is read once from the model;
 /// the coefficients are read from the model at each evaluation, so SetParameters on the model
 /// is seen. Evaluate gives HydroModel::Evaluate's numbers bit for bit (the same products in the
-/// same order); it only avoids re-deriving the structure and the motion variables per term.
-/// Refers to the model: the model must outlive it and keep its terms (not its values).
+/// same order, each channel summed in the model's term order); it only avoids re-deriving the
+/// structure per term: each power a term needs (U^k, v^2, |r|^3, ...) is computed once per
+/// evaluation, however many terms share it. Refers to the model: the model must outlive it and
+/// keep its terms (not its values).
 class TermListEvaluator {
  public:
   explicit TermListEvaluator(const HydroModel& model);
   /// Forces [N, N m] of the force terms and the mass matrix M_A [kg, kg m, kg m^2] of the
-  /// acceleration terms at the COR, as HydroModel::Evaluate.
+  /// acceleration terms at the COR, as HydroModel::Evaluate; *added_mass must be zero on
+  /// entry (ForceModule::Evaluate's contract), the terms are subtracted from it.
   void Evaluate(const HydroMotion& motion, const HydroCondition& condition, Vector6* forces,
                 Matrix6* added_mass) const;
   /// The columns of M_A that can change with the motion or the condition, bit j for column
@@ -247,23 +250,38 @@ class TermListEvaluator {
   unsigned VaryingMassColumns() const;
 
  private:
-  struct Factor {
-    int variable = 0;  // index into the motion values: u..r 0-5, delta 12, phi 13
-    int power = 1;
+  // One power evaluated per call: the speed's (variable -1) or a motion variable's (index
+  // into the motion values: u..r 0-5, delta 12, phi 13), of its value or its magnitude.
+  struct Power {
+    int variable = -1;
+    int power = 0;
     bool absolute = false;
+    bool operator==(const Power&) const = default;
   };
   struct Term {
     const HydroTerm* term = nullptr;
     int channel = 0;
     int acceleration = -1;   // column of M_A, or -1 for a force term
-    int speed_power = 0;
-    int first_factor = 0;    // its non-acceleration factors: factors_[first, first + count)
-    int factor_count = 0;
+    int speed_power = 0;     // powers_[speed_power_slot] is U^speed_power
+    int speed_power_slot = 0;
+    int first_factor = 0;    // slots of its non-acceleration factors, in the monomial's order:
+    int factor_count = 0;    // factor_slots_[first, first + count)
     bool constant_basis = false;  // the one basis function "1"
   };
+  int SlotOf(const Power& power);
+
   const HydroModel* model_;
+  // Force terms by channel (X first), each channel in the model's order, then the
+  // acceleration terms in the model's order.
   std::vector<Term> terms_;
-  std::vector<Factor> factors_;
+  struct ChannelRange {
+    int channel = 0;
+    int end = 0;  // the channel's force terms end at terms_[end]
+  };
+  std::vector<ChannelRange> channels_;  // the channels that have force terms
+  int force_terms_ = 0;
+  std::vector<int> factor_slots_;
+  std::vector<Power> powers_;
 };
 
 /// Factor that turns a non-dimensional coefficient of `term` in `basis` (prime or MMG L*d)
