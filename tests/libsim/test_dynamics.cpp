@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -321,6 +323,71 @@ TEST(MassSolve, IllConditionedCapacitanceFallsBackToTheLu) {
   const Vector6 lu = AccelerationsByLu(d, x, 0.0);
   const Vector6 a = d.Accelerations(x, 0.0);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(a(i), lu(i)) << "dof " << i;
+}
+
+// ---------------------------------------------------------------------------------------
+// Work the right-hand side leaves out: modules whose force is exactly zero.
+
+// The symmetric craft with its restoring springs and damping at zero (a vessel file that
+// names them without hydrostatic data, as the KVLCC2 MMG file does), all six dofs free.
+Vessel SymmetricVesselWithoutSprings() {
+  Vessel v = SymmetricVessel();
+  auto* restoring = v.forces.All<HydrostaticRestoring>().front();
+  restoring->waterplane_area = 0.0;
+  restoring->gm_transverse = 0.0;
+  restoring->gm_longitudinal = 0.0;
+  return v;
+}
+
+// Dynamics solves a mass matrix met for the first time by its LU and the same matrix met
+// again by its inverse (Solve), which differ in the last bits. The symmetric craft's mass
+// matrix is constant; one evaluation, at a rudder angle used nowhere else, puts a workspace on
+// the inverse path, so that the workspaces compared bit for bit below all take it.
+void PastTheFirstSolve(const Dynamics& d) { static_cast<void>(d.Derivative(d.StraightRunningState(3.0), 1.0)); }
+
+TEST(Dynamics, ModulesWithoutStiffnessAreLeftOutOfTheRightHandSideWithTheSameResult) {
+  const Vessel springless = SymmetricVesselWithoutSprings();
+  Vessel without = springless;
+  ASSERT_TRUE(without.forces.Remove(HydrostaticRestoring::kDefaultName));
+  ASSERT_TRUE(without.forces.Remove(LinearDamping::kDefaultName));
+  const Dynamics with_modules(springless), without_modules(without);
+  PastTheFirstSolve(with_modules);
+  PastTheFirstSolve(without_modules);
+  for (const auto& [x, delta] : RandomStates(with_modules, 50, 3)) {
+    // With a breakdown every module is evaluated; without one the two are left out.
+    ForceBreakdown f;
+    const Vector12 evaluated = with_modules.Derivative(x, delta, &f);
+    const Vector12 a = with_modules.Derivative(x, delta), b = without_modules.Derivative(x, delta);
+    for (int i = 0; i < 12; ++i) {
+      EXPECT_EQ(a(i), evaluated(i)) << "component " << i << " at " << x.transpose();
+      EXPECT_EQ(a(i), b(i)) << "component " << i << " at " << x.transpose();
+    }
+    // The breakdown lists them, with their (zero) forces.
+    ASSERT_EQ(f.modules.size(), springless.forces.size());
+    EXPECT_EQ(f.Of(springless, HydrostaticRestoring::kDefaultName).norm(), 0.0);
+    EXPECT_EQ(f.Of(springless, LinearDamping::kDefaultName).norm(), 0.0);
+  }
+}
+
+TEST(Dynamics, ModulesThatAreLeftOutAreExactlyThoseWithoutForce) {
+  // Without a breakdown Dynamics leaves out the modules that vanish; with one it evaluates
+  // them all. The two must agree bit for bit on the craft with springs (where restoring and
+  // damping act and must stay in) and on the craft without them.
+  for (const Vessel& vessel : {SymmetricVessel(), SymmetricVesselWithoutSprings()}) {
+    const Dynamics d(vessel);
+    PastTheFirstSolve(d);
+    double largest_restoring = 0.0;
+    for (const auto& [x, delta] : RandomStates(d, 50, 4)) {
+      ForceBreakdown f;
+      const Vector12 evaluated = d.Derivative(x, delta, &f);
+      const Vector12 a = d.Derivative(x, delta);
+      for (int i = 0; i < 12; ++i) EXPECT_EQ(a(i), evaluated(i)) << vessel.name << ", component " << i;
+      largest_restoring = std::max(largest_restoring, f.Of(vessel, HydrostaticRestoring::kDefaultName).norm());
+    }
+    const bool sprung = vessel.forces.All<HydrostaticRestoring>().front()->waterplane_area > 0.0;
+    if (sprung) EXPECT_GT(largest_restoring, 0.0);
+    else EXPECT_EQ(largest_restoring, 0.0);
+  }
 }
 
 }  // namespace

@@ -225,7 +225,10 @@ void Dynamics::SetPropulsion(const PropulsionSetPoint& set_point) {
   point.approach_speed = set_point.approach_speed;
   point.mass_matrix = MassMatrix(StraightRunningState(std::max(set_point.approach_speed, 0.0)), 0.0);
   if (mass_solve_ == MassSolve::kLowRankUpdate) SetMassReference(point.mass_matrix);
-  for (const Bound& b : modules_) b.module->SetOperatingPoint(point, b.workspace.get());
+  for (Bound& b : modules_) {
+    b.module->SetOperatingPoint(point, b.workspace.get());
+    b.vanishes = !b.added_mass && b.module->Vanishes(b.workspace.get());
+  }
 }
 
 Vector12 Dynamics::StraightRunningState(double speed) const {
@@ -264,6 +267,8 @@ void Dynamics::EvaluateModules(const BodyKinematics& kinematics, double delta, c
   for (std::size_t i = 0; i < modules_.size(); ++i) {
     const Bound& b = modules_[i];
     if (imposed != nullptr && !b.captive) continue;
+    // A module that adds exactly +-0 changes no sum; the breakdown still shows it.
+    if (b.vanishes && per_module == nullptr) continue;
     Vector6 force;
     if (b.added_mass && !any_added_mass) {
       // The first module with acceleration terms writes the (still zero) sum directly:

@@ -54,6 +54,11 @@ void HydrostaticRestoring::Evaluate(const ForceContext& context, ForceWorkspace*
   (*force)(kMomentN) = 0.0;
 }
 
+bool HydrostaticRestoring::Vanishes(const ForceWorkspace* workspace) const {
+  const auto& s = static_cast<const Stiffness&>(*workspace);
+  return s.heave == 0.0 && s.roll == 0.0 && s.pitch == 0.0;
+}
+
 void HydrostaticRestoring::VisitParameters(ParameterVisitor& visitor) {
   visitor.Number({"waterplane_area_m2", "the waterplane area [m^2]", ParameterRule::kNonNegative}, waterplane_area);
   visitor.Number({"GM_T_m", "the transverse metacentric height [m]"}, gm_transverse);
@@ -166,6 +171,11 @@ void LinearDamping::Evaluate(const ForceContext& context, ForceWorkspace* worksp
   (*force)(kMomentK) = -w.roll * x(kP);
   (*force)(kMomentM) = -w.pitch * x(kQ);
   (*force)(kMomentN) = 0.0;
+}
+
+bool LinearDamping::Vanishes(const ForceWorkspace* workspace) const {
+  const auto& w = static_cast<const DampingWorkspace&>(*workspace);
+  return w.heave == 0.0 && w.roll == 0.0 && w.pitch == 0.0;
 }
 
 void LinearDamping::VisitParameters(ParameterVisitor& visitor) {

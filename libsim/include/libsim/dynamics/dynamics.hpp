@@ -179,6 +179,7 @@ class Dynamics {
     bool added_mass = false;
     bool captive = false;
     bool propulsion = false;
+    bool vanishes = false;  // ForceModule::Vanishes at the current operating point
   };
   // Evaluates the modules at `state` with `condition`: the total force into *total, the
   // modules' acceleration terms into *added_mass, each module's force into *per_module (when

@@ -279,6 +279,16 @@ class ForceModule {
     static_cast<void>(point);
     static_cast<void>(workspace);
   }
+  /// Whether the module's force is exactly zero (+-0) at every state while the workspace's
+  /// operating point holds: all its coefficients are zero (restoring springs without
+  /// stiffness, damping without a spring to scale it by). Dynamics then leaves it out of the
+  /// right-hand side; adding +-0 would change no sum. Asked after SetOperatingPoint. Only a
+  /// module without acceleration terms, that writes no published value as it evaluates, may
+  /// answer true.
+  virtual bool Vanishes(const ForceWorkspace* workspace) const {
+    static_cast<void>(workspace);
+    return false;
+  }
   /// The module's generalized force at the COR in body axes [N, N m], acceleration terms
   /// excluded, into *force; its acceleration-proportional terms into *added_mass (zeroed
   /// beforehand; nullptr unless DeclareAddedMass was called). Allocates nothing.

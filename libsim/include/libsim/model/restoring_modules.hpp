@@ -30,6 +30,7 @@ struct HydrostaticRestoring : ForceModuleBase<HydrostaticRestoring> {
                 Matrix6* added_mass) const override;
   void VisitParameters(ParameterVisitor& visitor) override;
   std::optional<ModuleProblem> Check(const Vessel& vessel) const override;
+  bool Vanishes(const ForceWorkspace* workspace) const override;
   bool operator==(const HydrostaticRestoring&) const = default;
 };
 
@@ -75,6 +76,7 @@ struct LinearDamping : ForceModuleBase<LinearDamping> {
   void Evaluate(const ForceContext& context, ForceWorkspace* workspace, Vector6* force,
                 Matrix6* added_mass) const override;
   void VisitParameters(ParameterVisitor& visitor) override;
+  bool Vanishes(const ForceWorkspace* workspace) const override;
   bool operator==(const LinearDamping&) const = default;
 };
 
