@@ -25,6 +25,11 @@
 // are therefore measured along a sequence of kSequenceLength nearby states (speed, drift, yaw
 // rate and heel perturbed by parts in 10^4), one per call, as an integration's stages visit
 // them; the `_one_state` variants repeat a single state and show the reuse path alone.
+// The rudder angle stays at its value along the sequence, as in a turning circle or a spiral
+// point, where the steering gear holds its angle; Dynamics keeps the sine and cosine of an
+// unchanged angle (ForceContext::SteeringSineCosine). BM_DynamicsDerivativeMovingRudder
+// changes the angle at every call as well, as while the gear turns in a zig-zag, and shows
+// the cost when that cache misses.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -53,6 +58,8 @@ struct Case {
   double delta = 0.0;  // [rad]
   /// States near `state`, visited one per call (see the file comment).
   std::array<Vector12, kSequenceLength> sequence;
+  /// Rudder angles near `delta` [rad], one per state of the sequence (the moving-rudder case).
+  std::array<double, kSequenceLength> moving_delta{};
 };
 
 // The turning state: straight running at the service speed U (design draught, equilibrium
@@ -85,6 +92,7 @@ Case MakeCase(const std::string& relative_path) {
     x(libsim::kV) *= 1.0 + step;
     x(libsim::kR) *= 1.0 + 2.0 * step;
     x(libsim::kPhi) *= 1.0 + step;
+    c.moving_delta[static_cast<std::size_t>(k)] = c.delta * (1.0 + step);
   }
   return c;
 }
@@ -121,6 +129,17 @@ void BM_DynamicsDerivative(benchmark::State& state, VesselCase which) {
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(c->dynamics->Derivative(c->sequence[k], c->delta));
+    k = (k + 1) % c->sequence.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_DynamicsDerivativeMovingRudder(benchmark::State& state, VesselCase which) {
+  const Case* c = CaseOrSkip(state, which);
+  if (c == nullptr) return;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c->dynamics->Derivative(c->sequence[k], c->moving_delta[k]));
     k = (k + 1) % c->sequence.size();
   }
   state.SetItemsProcessed(state.iterations());
@@ -199,6 +218,8 @@ void BM_HydroModelAddedMass(benchmark::State& state, VesselCase which) {
 
 BENCHMARK_CAPTURE(BM_DynamicsDerivative, kvlcc2_mmg, VesselCase::kKvlcc2Mmg);
 BENCHMARK_CAPTURE(BM_DynamicsDerivative, planing_test_craft, VesselCase::kPlaningTestCraft);
+BENCHMARK_CAPTURE(BM_DynamicsDerivativeMovingRudder, kvlcc2_mmg, VesselCase::kKvlcc2Mmg);
+BENCHMARK_CAPTURE(BM_DynamicsDerivativeMovingRudder, planing_test_craft, VesselCase::kPlaningTestCraft);
 BENCHMARK_CAPTURE(BM_DynamicsDerivativeOneState, kvlcc2_mmg, VesselCase::kKvlcc2Mmg);
 BENCHMARK_CAPTURE(BM_DynamicsDerivativeOneState, planing_test_craft, VesselCase::kPlaningTestCraft);
 BENCHMARK_CAPTURE(BM_DynamicsAccelerations, kvlcc2_mmg, VesselCase::kKvlcc2Mmg);

@@ -326,7 +326,8 @@ TEST(MassSolve, IllConditionedCapacitanceFallsBackToTheLu) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Work the right-hand side leaves out: modules whose force is exactly zero.
+// Work the right-hand side leaves out: modules whose force is exactly zero, and the sine and
+// cosine of a steering angle that did not change.
 
 // The symmetric craft with its restoring springs and damping at zero (a vessel file that
 // names them without hydrostatic data, as the KVLCC2 MMG file does), all six dofs free.
@@ -387,6 +388,37 @@ TEST(Dynamics, ModulesThatAreLeftOutAreExactlyThoseWithoutForce) {
     const bool sprung = vessel.forces.All<HydrostaticRestoring>().front()->waterplane_area > 0.0;
     if (sprung) EXPECT_GT(largest_restoring, 0.0);
     else EXPECT_EQ(largest_restoring, 0.0);
+  }
+}
+
+TEST(SineCosineCache, GivesStdSinAndCosForEveryAngleIncludingRepeatsSignedZerosAndNan) {
+  SineCosineCache cache;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double angle : {0.0, 0.3, 0.3, -0.3, 0.3, -0.0, -0.0, 0.0, 1e-300, nan, nan, 0.0, 2.0, -2.0, 2.0}) {
+    const SineCosineCache::Value v = cache.At(angle);
+    const double s = std::sin(angle), c = std::cos(angle);
+    if (std::isnan(angle)) {
+      EXPECT_TRUE(std::isnan(v.sin) && std::isnan(v.cos));
+      continue;
+    }
+    EXPECT_EQ(v.sin, s) << angle;
+    EXPECT_EQ(std::signbit(v.sin), std::signbit(s)) << angle;
+    EXPECT_EQ(v.cos, c) << angle;
+  }
+}
+
+TEST(Dynamics, RudderAnglesThatComeBackGiveTheSameDerivativeAsAFreshWorkspace) {
+  // One workspace evaluated along rudder angles that repeat, change sign and return, against
+  // a new workspace for each evaluation (whose cache has seen nothing): bit for bit.
+  const Vessel vessel = SymmetricVessel();
+  const Dynamics kept(vessel);
+  PastTheFirstSolve(kept);
+  const Vector12 x = RandomStates(kept, 1, 5).front().first;
+  for (double delta_deg : {20.0, 20.0, -20.0, 0.0, -0.0, 20.0, 35.0, 35.0, 20.0}) {
+    const Dynamics fresh(vessel);
+    PastTheFirstSolve(fresh);
+    const Vector12 a = kept.Derivative(x, DegToRad(delta_deg)), b = fresh.Derivative(x, DegToRad(delta_deg));
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(a(i), b(i)) << "component " << i << ", delta " << delta_deg << " deg";
   }
 }
 

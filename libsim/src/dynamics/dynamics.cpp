@@ -262,6 +262,7 @@ void Dynamics::EvaluateModules(const BodyKinematics& kinematics, double delta, c
   context.added_mass = added_mass;
   context.imposed_accelerations = imposed;
   context.carriage_speed = carriage_speed_;
+  context.steering_cache = &steering_cache_;
   if (per_module != nullptr) per_module->assign(modules_.size(), Vector6::Zero());
   bool any_added_mass = false;
   for (std::size_t i = 0; i < modules_.size(); ++i) {

@@ -116,7 +116,6 @@ void Rudder::Evaluate(const ForceContext& context, ForceWorkspace* workspace, Ve
   const auto& w = static_cast<const RudderWorkspace&>(*workspace);
   const Vector12& x = context.state();
   const double u = x(kU), r = x(kR);
-  const double delta = context.steering();
   const double speed = context.kinematics->planar_speed();
   double u_r = wake_ratio * u;
   if (w.axial_speed >= 0) {
@@ -138,7 +137,7 @@ void Rudder::Evaluate(const ForceContext& context, ForceWorkspace* workspace, Ve
   // F_N = 0.5 rho A_R U_R^2 f_alpha sin(alpha_R), alpha_R = delta - atan2(v_R, u_R)
   // (Yasukawa and Yoshimura 2015, eqs. 24-26). With U_R = |(u_R, v_R)|, U_R^2 sin(alpha_R) =
   // U_R (u_R sin(delta) - v_R cos(delta)): no inverse tangent, and no division (0 at U_R = 0).
-  const double sin_delta = std::sin(delta), cos_delta = std::cos(delta);
+  const auto [sin_delta, cos_delta] = context.SteeringSineCosine();
   const double inflow_speed = std::sqrt(u_r * u_r + v_r * v_r);
   const double normal =
       0.5 * w.rho * area * lift_gradient * inflow_speed * (u_r * sin_delta - v_r * cos_delta);
@@ -189,10 +188,11 @@ void Waterjet::Evaluate(const ForceContext& context, ForceWorkspace* workspace, 
                         Matrix6* added_mass) const {
   static_cast<void>(added_mass);
   const auto& w = static_cast<const WaterjetWorkspace&>(*workspace);
-  const double u = context.state()(kU), delta = context.steering();
+  const double u = context.state()(kU);
+  const auto [sin_delta, cos_delta] = context.SteeringSineCosine();
   const double gross = context.control(w.thrust) + thrust_slope * (u - context.approach_speed);
   const double t = (1.0 - thrust_deduction) * gross;
-  const Eigen::Vector3d f(t * std::cos(delta), -steering_effectiveness * t * std::sin(delta), 0.0);
+  const Eigen::Vector3d f(t * cos_delta, -steering_effectiveness * t * sin_delta, 0.0);
   force->head<3>() = f;
   force->tail<3>() = position.cross(f);
 }

@@ -68,8 +68,8 @@ void MomentumWaterjet::Evaluate(const ForceContext& context, ForceWorkspace* wor
   // The craft's velocity at the inlet, v + omega x r_in.
   const Eigen::Vector3d at_inlet = linear + angular.cross(inlet_position);
   const double inflow = (1.0 - inlet_wake_fraction) * at_inlet.x();
-  const double delta = context.steering();
-  const Eigen::Vector3d nozzle = flow.mass_flow * flow.jet_velocity * Eigen::Vector3d(std::cos(delta), -std::sin(delta), 0.0);
+  const auto [sin_delta, cos_delta] = context.SteeringSineCosine();
+  const Eigen::Vector3d nozzle = flow.mass_flow * flow.jet_velocity * Eigen::Vector3d(cos_delta, -sin_delta, 0.0);
   const Eigen::Vector3d inlet(-flow.mass_flow * inflow - thrust_deduction * flow.mass_flow * (flow.jet_velocity - inflow),
                               -flow.mass_flow * at_inlet.y(), 0.0);
   force->head<3>() = nozzle + inlet;

@@ -213,6 +213,7 @@ class Dynamics {
   mutable std::vector<double> controls_;
   mutable std::vector<double> published_;
   mutable double carriage_speed_ = 0.0;  // set during Captive only
+  mutable SineCosineCache steering_cache_;  // ForceContext::SteeringSineCosine
   PropulsionSetPoint propulsion_;
   Eigen::Vector3d stiffness_ = Eigen::Vector3d::Zero();
   double design_trim_ = 0.0;

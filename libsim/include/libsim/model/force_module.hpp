@@ -32,7 +32,10 @@
 
 #include <Eigen/Core>
 
+#include <bit>
+#include <cmath>
 #include <concepts>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -102,6 +105,27 @@ class BodyKinematics {
   mutable double drift_ = 0.0;
 };
 
+/// sin and cos of one angle, computed again only when the angle changes (compared bit for
+/// bit, so -0 and NaN are kept as they are). A turn or a spiral point holds its rudder angle
+/// for hundreds of evaluations.
+class SineCosineCache {
+ public:
+  struct Value {
+    double sin = 0.0, cos = 1.0;
+  };
+  const Value& At(double angle) {
+    if (std::bit_cast<std::uint64_t>(angle) != angle_bits_) {
+      angle_bits_ = std::bit_cast<std::uint64_t>(angle);
+      value_ = {std::sin(angle), std::cos(angle)};
+    }
+    return value_;
+  }
+
+ private:
+  std::uint64_t angle_bits_ = 0;  // +0, whose sine and cosine value_ holds
+  Value value_;
+};
+
 /// Everything a module sees at one evaluation. Read-only except `published`.
 struct ForceContext {
   double t = 0.0;                                 ///< [s]
@@ -128,6 +152,14 @@ struct ForceContext {
   double control(int slot) const { return controls[slot]; }
   /// The steering gear's angle [rad].
   double steering() const { return controls[kSteeringControl]; }
+  /// Its sine and cosine, shared by the modules that steer and kept from one evaluation to
+  /// the next while the angle stays.
+  SineCosineCache::Value SteeringSineCosine() const {
+    if (steering_cache != nullptr) return steering_cache->At(steering());
+    return {std::sin(steering()), std::cos(steering())};
+  }
+  /// Dynamics's cache for SteeringSineCosine (nullptr: computed at each call).
+  SineCosineCache* steering_cache = nullptr;
 };
 
 /// The operating point a module may prepare for (Dynamics::SetPropulsion): the approach
