@@ -373,7 +373,7 @@ TEST(Dynamics, ModulesWithoutStiffnessAreLeftOutOfTheRightHandSideWithTheSameRes
 TEST(Dynamics, ModulesThatAreLeftOutAreExactlyThoseWithoutForce) {
   // Without a breakdown Dynamics leaves out the modules that vanish; with one it evaluates
   // them all. The two must agree bit for bit on the craft with springs (where restoring and
-  // damping act and must stay in) and on the craft without them.
+  // damping act and must stay in) and on the craft without them (where both are left out).
   for (const Vessel& vessel : {SymmetricVessel(), SymmetricVesselWithoutSprings()}) {
     const Dynamics d(vessel);
     PastTheFirstSolve(d);
@@ -386,8 +386,22 @@ TEST(Dynamics, ModulesThatAreLeftOutAreExactlyThoseWithoutForce) {
       largest_restoring = std::max(largest_restoring, f.Of(vessel, HydrostaticRestoring::kDefaultName).norm());
     }
     const bool sprung = vessel.forces.All<HydrostaticRestoring>().front()->waterplane_area > 0.0;
-    if (sprung) EXPECT_GT(largest_restoring, 0.0);
-    else EXPECT_EQ(largest_restoring, 0.0);
+    const int restoring = vessel.forces.IndexOf(HydrostaticRestoring::kDefaultName);
+    const int damping = vessel.forces.IndexOf(LinearDamping::kDefaultName);
+    if (sprung) {
+      EXPECT_GT(largest_restoring, 0.0);
+      EXPECT_FALSE(d.LeavesOut(static_cast<std::size_t>(restoring)));
+      EXPECT_FALSE(d.LeavesOut(static_cast<std::size_t>(damping)));
+    } else {
+      EXPECT_EQ(largest_restoring, 0.0);
+      EXPECT_TRUE(d.LeavesOut(static_cast<std::size_t>(restoring)));
+      EXPECT_TRUE(d.LeavesOut(static_cast<std::size_t>(damping)));
+    }
+    for (std::size_t i = 0; i < vessel.forces.size(); ++i) {
+      if (static_cast<int>(i) != restoring && static_cast<int>(i) != damping) {
+        EXPECT_FALSE(d.LeavesOut(i)) << i;
+      }
+    }
   }
 }
 
@@ -419,6 +433,13 @@ TEST(Dynamics, RudderAnglesThatComeBackGiveTheSameDerivativeAsAFreshWorkspace) {
     PastTheFirstSolve(fresh);
     const Vector12 a = kept.Derivative(x, DegToRad(delta_deg)), b = fresh.Derivative(x, DegToRad(delta_deg));
     for (int i = 0; i < 12; ++i) EXPECT_EQ(a(i), b(i)) << "component " << i << ", delta " << delta_deg << " deg";
+    // The angle the kept workspace's rudder used, from its own forces: X_R / Y_R =
+    // (1 - t_R) sin(delta) / ((1 + a_H) cos(delta)), so a sine and cosine kept from another
+    // angle (which both workspaces could share) would show here.
+    const Vector6 f = kept.Forces(x, DegToRad(delta_deg)).Of(vessel, Rudder::kDefaultName);
+    const Rudder& rudder = *vessel.forces.All<Rudder>().front();
+    const double tan_used = f(kForceX) * (1.0 + rudder.hull_force_factor) / (f(kForceY) * (1.0 - rudder.resistance_deduction));
+    EXPECT_NEAR(tan_used, std::tan(DegToRad(delta_deg)), 1e-12) << "delta " << delta_deg << " deg";
   }
 }
 

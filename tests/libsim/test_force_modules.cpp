@@ -24,6 +24,35 @@ using testing_modules::ConstantForce;
 // The registration line.
 const ForceModelRegistration<ConstantForce> kRegistered;
 
+// A module that counts its evaluations; its force is zero, and it says so through Vanishes
+// unless told otherwise.
+struct CountedZeroForce : ForceModuleBase<CountedZeroForce> {
+  static constexpr const char* kModel = "counted_zero_force";
+  static constexpr const char* kDefaultName = "counted";
+  std::shared_ptr<int> evaluations = std::make_shared<int>(0);
+  bool says_it_vanishes = true;
+
+  bool ActsInCaptiveMode() const override { return true; }
+  std::unique_ptr<ForceWorkspace> Bind(BindContext& context) const override {
+    static_cast<void>(context);
+    return nullptr;
+  }
+  bool Vanishes(const ForceWorkspace* workspace) const override {
+    static_cast<void>(workspace);
+    return says_it_vanishes;
+  }
+  void Evaluate(const ForceContext& context, ForceWorkspace* workspace, Vector6* out,
+                Matrix6* added_mass) const override {
+    static_cast<void>(context);
+    static_cast<void>(workspace);
+    static_cast<void>(added_mass);
+    ++*evaluations;
+    out->setZero();
+  }
+  void VisitParameters(ParameterVisitor& visitor) override { static_cast<void>(visitor); }
+  bool operator==(const CountedZeroForce&) const = default;
+};
+
 // A box-like craft in the forces: layout: an empty term list with one added-mass term,
 // hydrostatic restoring, and the constant force, frozen but for surge.
 constexpr const char* kCraft = R"(name: towed box
@@ -132,6 +161,39 @@ TEST(ForceModules, BadModuleEntriesAreLocatedErrors) {
   EXPECT_THAT(error_of(replace("    name: tow\n", "    name: hull\n")), HasSubstr("forces[2].name: expected a name no other force module has"));
   EXPECT_THAT(error_of(replace("X_N: 50", "X_N: fifty")), HasSubstr("forces[2].X_N: expected a number"));
   EXPECT_THAT(error_of(craft + "hull: {terms: {Yv: 1}}\n"), HasSubstr("expected the force modules in forces: only"));
+}
+
+TEST(ForceModules, AModuleThatVanishesIsEvaluatedOnlyWhenItsForceIsAskedFor) {
+  Vessel v = ParseVesselYaml(kCraft, "box.yaml");
+  CountedZeroForce silent;
+  silent.set_name("silent");
+  CountedZeroForce counted;
+  counted.set_name("counted");
+  counted.says_it_vanishes = false;
+  v.forces.Add(silent);
+  v.forces.Add(counted);
+  const auto silent_count = v.forces.Find<CountedZeroForce>("silent")->evaluations;
+  const auto counted_count = v.forces.Find<CountedZeroForce>("counted")->evaluations;
+  const Dynamics dynamics(v);
+  EXPECT_TRUE(dynamics.LeavesOut(static_cast<std::size_t>(v.forces.IndexOf("silent"))));
+  EXPECT_FALSE(dynamics.LeavesOut(static_cast<std::size_t>(v.forces.IndexOf("counted"))));
+  EXPECT_TRUE(dynamics.LeavesOut(static_cast<std::size_t>(v.forces.IndexOf("restoring"))));  // no hydrostatic data
+  Vector12 x = Vector12::Zero();
+  x(kU) = 1.0;
+  const int silent_before = *silent_count, counted_before = *counted_count;
+  static_cast<void>(dynamics.Derivative(x, 0.0));
+  static_cast<void>(dynamics.Accelerations(x, 0.0));
+  EXPECT_EQ(*silent_count, silent_before);  // left out of the right-hand side
+  EXPECT_EQ(*counted_count, counted_before + 2);
+  ForceBreakdown breakdown;
+  static_cast<void>(dynamics.Derivative(x, 0.0, &breakdown));
+  static_cast<void>(dynamics.Forces(x, 0.0));
+  CaptiveState held;
+  held.nu(kSurge) = 1.0;
+  held.condition = dynamics.ConditionOf(x);
+  static_cast<void>(dynamics.Captive(held));
+  EXPECT_EQ(*silent_count, silent_before + 3);  // evaluated for each breakdown
+  EXPECT_EQ(*counted_count, counted_before + 5);
 }
 
 }  // namespace

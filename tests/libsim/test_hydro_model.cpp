@@ -227,8 +227,9 @@ TEST(TermListEvaluator, EqualsForcesAndAddedMassBitForBitAndSeesNewCoefficients)
 }
 
 TEST(TermListEvaluator, AModelWithMoreDistinctPowersThanTheInlineBufferGivesTheSameBits) {
-  // Y v^k for k = 1..40 with their prime speed powers 2 - k and N r^k likewise: 160 distinct
-  // powers, past the evaluator's inline buffer, in terms that alternate between the channels.
+  // Y v^k for k = 1..40 with their prime speed powers 2 - k and N r^k likewise: 120 distinct
+  // powers (v^k, r^k and U^(2-k)), past the evaluator's inline buffer of 48, in terms that
+  // alternate between the channels.
   std::vector<HydroTerm> terms;
   for (int k = 1; k <= 40; ++k) {
     terms.push_back(HydroTerm::FromName("Y" + std::string(static_cast<std::size_t>(k), 'v'), -1.0 / k));

@@ -390,7 +390,7 @@ void TermListEvaluator::Evaluate(const HydroMotion& motion, const HydroCondition
   value[static_cast<std::size_t>(MotionVariable::kHeelAngle)] = motion.phi;
   // Every power the terms use, once: IntegerPower of each, so each product below multiplies
   // the same numbers as HydroModel::MotionFactor. A model with more distinct powers than the
-  // buffer holds (none bundled comes near) allocates.
+  // buffer holds allocates; the bundled ones are far below it (KVLCC2's 20 terms use 12).
   constexpr std::size_t kInlinePowers = 48;
   std::array<double, kInlinePowers> inline_powers;
   std::vector<double> more_powers;
@@ -406,8 +406,8 @@ void TermListEvaluator::Evaluate(const HydroMotion& motion, const HydroCondition
   }
   const auto coefficient_of = [&](const Term& t) {
     const HydroTerm& term = *t.term;
-    // The constant basis "1" is exactly 1 (IntegerPower of exponent 0): 0 + c * 1 is c, but
-    // for the sign of a zero, which no sum below can show.
+    // The constant basis "1" is exactly 1 (IntegerPower of exponent 0); 0 + c * 1 is what
+    // HydroModel::Forces forms (its coefficient sum starts at 0), kept for the same bits.
     if (t.constant_basis) return 0.0 + term.coefficients.front() * 1.0;
     double coefficient = 0.0;
     for (std::size_t b = 0; b < term.basis.size(); ++b) {

@@ -171,6 +171,11 @@ class Dynamics {
   MassSolve mass_solve() const { return mass_solve_; }
   unsigned varying_mass_columns() const { return varying_columns_; }
 
+  /// Whether the right-hand side leaves module `index` (of Vessel::forces) out: its force is
+  /// exactly zero at every finite state at the current operating point (ForceModule::Vanishes).
+  /// Forces and any call given a breakdown still evaluate it.
+  bool LeavesOut(std::size_t index) const { return modules_.at(index).vanishes; }
+
  private:
   class Binder;
   struct Bound {

@@ -107,12 +107,14 @@ class BodyKinematics {
 
 /// sin and cos of one angle, computed again only when the angle changes (compared bit for
 /// bit, so -0 and NaN are kept as they are). A turn or a spiral point holds its rudder angle
-/// for hundreds of evaluations.
+/// for hundreds of evaluations. One per workspace (not shared between threads).
 class SineCosineCache {
  public:
   struct Value {
-    double sin = 0.0, cos = 1.0;
+    double sin = 0.0;  ///< std::sin of the angle
+    double cos = 1.0;  ///< std::cos of the angle
   };
+  /// sin and cos of `angle` [rad], as std::sin and std::cos give them.
   const Value& At(double angle) {
     if (std::bit_cast<std::uint64_t>(angle) != angle_bits_) {
       angle_bits_ = std::bit_cast<std::uint64_t>(angle);
@@ -126,7 +128,8 @@ class SineCosineCache {
   Value value_;
 };
 
-/// Everything a module sees at one evaluation. Read-only except `published`.
+/// Everything a module sees at one evaluation. Read-only except `published` (and the cache
+/// behind SteeringSineCosine, which only keeps what it computes).
 struct ForceContext {
   double t = 0.0;                                 ///< [s]
   const BodyKinematics* kinematics = nullptr;     ///< of the state (state() gives the 12-state)
@@ -311,10 +314,12 @@ class ForceModule {
     static_cast<void>(point);
     static_cast<void>(workspace);
   }
-  /// Whether the module's force is exactly zero (+-0) at every state while the workspace's
+  /// Whether the module's force is exactly zero (+-0) at every finite state while the workspace's
   /// operating point holds: all its coefficients are zero (restoring springs without
   /// stiffness, damping without a spring to scale it by). Dynamics then leaves it out of the
-  /// right-hand side; adding +-0 would change no sum. Asked after SetOperatingPoint. Only a
+  /// right-hand side; adding +-0 would change no sum. (At a state with a NaN or infinite
+  /// component the module's zero coefficients would have given NaN, 0 * inf; the integrator
+  /// stops at such a state before evaluating it.) Asked after SetOperatingPoint. Only a
   /// module without acceleration terms, that writes no published value as it evaluates, may
   /// answer true.
   virtual bool Vanishes(const ForceWorkspace* workspace) const {
