@@ -338,91 +338,6 @@ std::unique_ptr<ForceModule> ReadRestoring(const Reader& reader, const Field* fi
   return std::make_unique<HydrostaticRestoring>(restoring);
 }
 
-LinearDamping ReadDamping(const Reader& reader, const Field& field) {
-  const Mapping map(reader, field, {"kappa_heave", "kappa_roll", "kappa_pitch"});
-  LinearDamping damping;
-  damping.kappa_heave = map.NonNegative("kappa_heave", damping.kappa_heave);
-  damping.kappa_roll = map.NonNegative("kappa_roll", damping.kappa_roll);
-  damping.kappa_pitch = map.NonNegative("kappa_pitch", damping.kappa_pitch);
-  return damping;
-}
-
-Propeller ReadPropeller(const Reader& reader, const Field& field) {
-  const Mapping map(reader, field,
-                    {"name", "diameter_m", "position_m", "KT", "thrust_deduction",
-                     "wake_fraction", "wake_C1", "wake_C2_plus", "wake_C2_minus", "rate_rps",
-                     "rate_rpm"});
-  Propeller p;
-  p.set_name(map.Text("name", Propeller::kDefaultName));
-  p.diameter = reader.Positive(map.Get("diameter_m", "the propeller diameter [m]"));
-  p.position = reader.Vector3(map.Get("position_m", "the propeller position [x, y, z] in m"));
-  p.kt_coefficients = reader.Numbers(map.Get("KT", "the K_T polynomial [k0, k1, ...]"));
-  p.thrust_deduction = map.BelowOne("thrust_deduction", p.thrust_deduction);
-  p.wake_fraction = map.BelowOne("wake_fraction", p.wake_fraction);
-  p.wake_c1 = map.NonNegative("wake_C1", p.wake_c1);
-  p.wake_c2_plus = map.Number("wake_C2_plus", p.wake_c2_plus);
-  p.wake_c2_minus = map.Number("wake_C2_minus", p.wake_c2_minus);
-  if (const Field* rate = map.OneOf("rate_rps", "rate_rpm", false, "")) {
-    const double value = reader.NonNegative(*rate);
-    p.rate = rate->key_node.Scalar() == "rate_rpm" ? RpmToRevolutionsPerSecond(value) : value;
-  }
-  return p;
-}
-
-Rudder ReadRudder(const Reader& reader, const Field& field, const std::vector<const Propeller*>& propellers) {
-  const Mapping map(reader, field,
-                    {"name", "area_m2", "lift_gradient_per_rad", "aspect_ratio", "position_m",
-                     "resistance_deduction", "hull_force_factor", "hull_force_x_m",
-                     "flow_straightening_plus", "flow_straightening_minus", "effective_x_m",
-                     "propeller", "wake_ratio", "slipstream_kappa", "propeller_height_ratio"});
-  Rudder r;
-  r.set_name(map.Text("name", Rudder::kDefaultName));
-  r.area = reader.Positive(map.Get("area_m2", "the rudder area [m^2]"));
-  const Field* lift = map.OneOf("lift_gradient_per_rad", "aspect_ratio", true,
-                                "the lift gradient f_alpha [1/rad] or the aspect ratio");
-  const double value = reader.Positive(*lift);
-  // Fujii and Tsuda's formula, as in Yasukawa and Yoshimura (2015), eq. 27.
-  r.lift_gradient = lift->key_node.Scalar() == "aspect_ratio" ? 6.13 * value / (value + 2.25) : value;
-  r.position = reader.Vector3(map.Get("position_m", "the rudder position [x, y, z] in m"));
-  r.resistance_deduction = map.Number("resistance_deduction", r.resistance_deduction);
-  r.hull_force_factor = map.Number("hull_force_factor", r.hull_force_factor);
-  r.hull_force_x = map.Number("hull_force_x_m", r.hull_force_x);
-  r.flow_straightening_plus = map.Number("flow_straightening_plus", r.flow_straightening_plus);
-  r.flow_straightening_minus = map.Number("flow_straightening_minus", r.flow_straightening_minus);
-  r.effective_x = map.Number("effective_x_m", r.effective_x);
-  if (const Field* f = map.Find("propeller")) {
-    const std::string name = reader.Text(*f);
-    std::vector<std::string> names;
-    for (const auto* p : propellers) names.push_back(p->name());
-    const auto found = std::find(names.begin(), names.end(), name);
-    if (found == names.end()) {
-      reader.Fail(*f,
-                  names.empty() ? std::string("no propeller reference (the file has no propellers)")
-                                : "the name of a propeller (" + JoinNames(names, ", ") + ")",
-                  Quoted(name) + Suggestion(name, names));
-    }
-    r.propeller = name;
-  }
-  r.wake_ratio = map.Positive("wake_ratio", r.wake_ratio);
-  r.slipstream_kappa = map.Number("slipstream_kappa", r.slipstream_kappa);
-  r.propeller_height_ratio = map.NonNegative("propeller_height_ratio", r.propeller_height_ratio);
-  return r;
-}
-
-Waterjet ReadWaterjet(const Reader& reader, const Field& field) {
-  const Mapping map(reader, field,
-                    {"name", "position_m", "thrust_deduction", "thrust_N", "thrust_slope_Nspm",
-                     "steering_effectiveness"});
-  Waterjet w;
-  w.set_name(map.Text("name", Waterjet::kDefaultName));
-  w.position = reader.Vector3(map.Get("position_m", "the nozzle position [x, y, z] in m"));
-  w.thrust_deduction = map.BelowOne("thrust_deduction", w.thrust_deduction);
-  w.thrust = map.NonNegative("thrust_N", w.thrust);
-  w.thrust_slope = map.Number("thrust_slope_Nspm", w.thrust_slope);
-  w.steering_effectiveness = map.NonNegative("steering_effectiveness", w.steering_effectiveness);
-  return w;
-}
-
 SteeringGear ReadSteering(const Reader& reader, const Field& field) {
   const Mapping map(reader, field, {"max_angle_deg", "max_rate_deg_per_s"});
   SteeringGear s;
@@ -440,10 +355,10 @@ SteeringGear ReadSteering(const Reader& reader, const Field& field) {
 
 constexpr const char* kTermListKeys[] = {"nondimensional", "reference", "surge_variable", "speed_basis", "terms"};
 
-// Collects the keys a module's entry may hold.
+// Collects the keys a module declares (VisitParameters).
 class KeyCollector : public ParameterVisitor {
  public:
-  std::vector<std::string> keys{"model", "name"};
+  std::vector<std::string> keys;
   void Number(const NumberParameter& p, double&) override {
     keys.emplace_back(p.key);
     if (p.alternative != nullptr) keys.emplace_back(p.alternative);
@@ -522,6 +437,20 @@ class EntryReader : public ParameterVisitor {
   const Vessel& vessel_;
 };
 
+// The keys an entry for `module` may hold: `head` (model, name), then the module's own.
+std::vector<std::string> ModuleKeys(const ForceModule& module, std::vector<std::string> head) {
+  KeyCollector collector;
+  module.VisitParameters(collector);
+  head.insert(head.end(), collector.keys.begin(), collector.keys.end());
+  return head;
+}
+
+// Reads `module`'s parameters from its entry `map`, as its VisitParameters declares them.
+void ReadModuleParameters(const Reader& reader, const Mapping& map, const Vessel& vessel, ForceModule& module) {
+  EntryReader entry(reader, map, vessel);
+  module.VisitParameters(entry);
+}
+
 void CheckModuleName(const Reader& reader, const Field& at, const Vessel& vessel, const std::string& name) {
   if (!IsModuleName(name)) {
     reader.Fail(at, "a module name (not empty, without '.', ',', '=' or a control character, no space at either end)", Quoted(name));
@@ -541,13 +470,10 @@ void ReadForces(const Reader& reader, const Field& field, Vessel* vessel) {
       const auto models = RegisteredForceModels();
       reader.Fail(model_field, "one of " + JoinNames(models, ", "), Quoted(model) + Suggestion(model, models));
     }
-    KeyCollector collector;
-    module->VisitParameters(collector);
-    const Mapping map(reader, item, collector.keys);
+    const Mapping map(reader, item, ModuleKeys(*module, {"model", "name"}));
     if (const Field* name = map.Find("name")) module->set_name(reader.Text(*name));
     CheckModuleName(reader, map.Find("name") != nullptr ? *map.Find("name") : model_field, *vessel, module->name());
-    EntryReader entry(reader, map, *vessel);
-    module->VisitParameters(entry);
+    ReadModuleParameters(reader, map, *vessel, *module);
     if (const auto problem = module->Check(*vessel)) {
       const Field* at = map.Find(problem->key);
       if (at != nullptr) reader.Fail(*at, problem->expected);
@@ -579,7 +505,9 @@ void ReadSectionLayout(const Reader& reader, const Mapping& map, const Field& do
   restoring->set_name(HydrostaticRestoring::kDefaultName);
   vessel->forces.Add(std::move(restoring));
   LinearDamping damping;
-  if (const Field* f = map.Find("damping")) damping = ReadDamping(reader, *f);
+  if (const Field* f = map.Find("damping")) {
+    ReadModuleParameters(reader, Mapping(reader, *f, ModuleKeys(damping, {})), *vessel, damping);
+  }
   damping.set_name(LinearDamping::kDefaultName);
   vessel->forces.Add(std::move(damping));
   // Appendages: their names, unique among all modules (an unnamed second rudder is rudder_2).
@@ -600,28 +528,36 @@ void ReadSectionLayout(const Reader& reader, const Mapping& map, const Field& do
       }
     }
   };
-  std::vector<const Propeller*> propellers;
-  if (const Field* f = map.Find("propellers")) {
-    for (const auto& item : reader.Items(*f, "a sequence of propellers")) {
-      Propeller p = ReadPropeller(reader, item);
-      unique_name(item, p, "propeller");
-      propellers.push_back(&vessel->forces.Add(std::move(p)));
+  // Each entry holds its module's keys (VisitParameters) and a name; `before` checks what the
+  // module's keys cannot (a rudder's propeller among the file's propellers).
+  auto read_items = [&]<class Module>(const char* section, const char* what, const Module& blank, auto before) {
+    const Field* f = map.Find(section);
+    if (f == nullptr) return;
+    for (const auto& item : reader.Items(*f, std::string("a sequence of ") + section)) {
+      const Mapping entry(reader, item, ModuleKeys(blank, {"name"}));
+      Module m = blank;
+      m.set_name(entry.Text("name", Module::kDefaultName));
+      before(entry);
+      ReadModuleParameters(reader, entry, *vessel, m);
+      unique_name(item, m, what);
+      vessel->forces.Add(std::move(m));
     }
-  }
-  if (const Field* f = map.Find("rudders")) {
-    for (const auto& item : reader.Items(*f, "a sequence of rudders")) {
-      Rudder r = ReadRudder(reader, item, propellers);
-      unique_name(item, r, "rudder");
-      vessel->forces.Add(std::move(r));
+  };
+  read_items("propellers", "propeller", Propeller{}, [](const Mapping&) {});
+  read_items("rudders", "rudder", Rudder{}, [&](const Mapping& entry) {
+    const Field* f = entry.Find("propeller");
+    if (f == nullptr) return;
+    const std::string name = reader.Text(*f);
+    std::vector<std::string> names;
+    for (const Propeller* p : vessel->forces.All<Propeller>()) names.push_back(p->name());
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      reader.Fail(*f,
+                  names.empty() ? std::string("no propeller reference (the file has no propellers)")
+                                : "the name of a propeller (" + JoinNames(names, ", ") + ")",
+                  Quoted(name) + Suggestion(name, names));
     }
-  }
-  if (const Field* f = map.Find("waterjets")) {
-    for (const auto& item : reader.Items(*f, "a sequence of waterjets")) {
-      Waterjet w = ReadWaterjet(reader, item);
-      unique_name(item, w, "waterjet");
-      vessel->forces.Add(std::move(w));
-    }
-  }
+  });
+  read_items("waterjets", "waterjet", Waterjet{}, [](const Mapping&) {});
 }
 
 Vessel ReadVessel(const Reader& reader, const YAML::Node& root) {
