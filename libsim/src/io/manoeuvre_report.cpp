@@ -268,15 +268,9 @@ ManoeuvreReport SimulateManoeuvre(const Vessel& craft, const ManoeuvreRequest& r
       AddNamed(PullOutNamedMetrics(r.metrics, froude), metrics["pull_out"]);
       if (record_tables) keep({"pullout", "pullout", craft.name + ": pull-out", TimeSeriesColumns(r.record, craft, froude), std::move(r.record), {}});
     } else if (manoeuvre == "disturbance") {
-      DisturbanceSpec spec;
-      spec.approach_speed = speed;
-      spec.sway_velocity = request.disturb_v;
-      spec.yaw_rate = request.disturb_r;
-      spec.heel = request.disturb_phi;
-      spec.trim = request.disturb_theta;
       current = "initial disturbance";
       say("initial disturbance");
-      auto r = SimulateDisturbance(craft, spec, options);
+      auto r = SimulateDisturbance(craft, RequestedDisturbance(request, speed), options);
       AddNamed(DisturbanceNamedMetrics(r.metrics, froude), metrics["initial_disturbance"]);
       if (record_tables) {
         keep({"disturbance", "disturbance", craft.name + ": initial disturbance", TimeSeriesColumns(r.record, craft, froude),

@@ -182,6 +182,16 @@ ReverseSpiralSpec ReverseSpiralAtFullRudder(const Vessel& vessel, double speed, 
   return spec;
 }
 
+DisturbanceSpec RequestedDisturbance(const ManoeuvreRequest& request, double speed) {
+  DisturbanceSpec spec;
+  spec.approach_speed = speed;
+  spec.sway_velocity = request.disturb_v;
+  spec.yaw_rate = request.disturb_r;
+  spec.heel = request.disturb_phi;
+  spec.trim = request.disturb_theta;
+  return spec;
+}
+
 ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest& request, bool keep_tracks) {
   const std::optional<FroudeScaling>& scale = request.full_scale;
   const double L = vessel.particulars.length;
@@ -261,13 +271,7 @@ ManoeuvreSetResult RunManoeuvreSet(const Vessel& vessel, const ManoeuvreRequest&
     });
   } else if (kind == "disturbance") {
     Attempt(set, "initial_disturbance", [&](ManoeuvreRun& run) {
-      DisturbanceSpec spec;
-      spec.approach_speed = speed;
-      spec.sway_velocity = request.disturb_v;
-      spec.yaw_rate = request.disturb_r;
-      spec.heel = request.disturb_phi;
-      spec.trim = request.disturb_theta;
-      const auto r = SimulateDisturbance(vessel, spec, options);
+      const auto r = SimulateDisturbance(vessel, RequestedDisturbance(request, speed), options);
       Take(run, DisturbanceNamedMetrics(r.metrics, scale));
       run.execute_time = r.record.execute_time;
       if (keep_tracks) run.track = r.record.ToTrack(vessel.active_dofs);

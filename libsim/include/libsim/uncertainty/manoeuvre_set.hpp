@@ -93,6 +93,9 @@ std::vector<double> ReverseSpiralRates(double r_max);
 /// [m/s]. Throws NumericalError when that turn reaches no steady rate.
 ReverseSpiralSpec ReverseSpiralAtFullRudder(const Vessel& vessel, double speed, double rudder,
                                             const SimulationOptions& options);
+/// The initial disturbance `request` asks for (its disturb_* values), from straight running
+/// at `speed` [m/s].
+DisturbanceSpec RequestedDisturbance(const ManoeuvreRequest& request, double speed);
 
 // ---------------------------------------------------------------------------------------
 // The numbers of metrics.json: one list per kind of run, which planing-simulate writes and
