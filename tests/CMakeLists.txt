@@ -295,6 +295,9 @@ set(mc_linear --vessel ${CMAKE_CURRENT_SOURCE_DIR}/data/tank/linear_craft.yaml -
     --covariance ${CMAKE_CURRENT_SOURCE_DIR}/data/uncertainty/linear_craft_fit_summary.json --monte-carlo 20)
 planing_add_cli_test(cli.montecarlo.linear_craft TOOL planing-simulate OUT ${mc_out}/linear CODE 0
   ARGS ${mc_linear} --output ${mc_out}/linear
+  # The folder the files are in, not the staging folder they were written to first.
+  STDERR_REGEX "planing-simulate: wrote [^\n]*cli_montecarlo/linear \\(4 files\\)"
+  STDERR_NOT_REGEX "planingkit-staging"
   EXPECT_FILES ${mc_out}/linear/distribution.json ${mc_out}/linear/sensitivity.json ${mc_out}/linear/samples.csv
                ${mc_out}/linear/uncertainty.md)
 planing_add_cli_test(cli.montecarlo.covariance_alone TOOL planing-simulate OUT ${mc_out}/alone CODE 2

@@ -550,8 +550,11 @@ int main(int argc, char** argv) {
                                                     {flags.vessel_path, flags.manoeuvre_file}};
     if (planing_simulate::MonteCarloRequested(flags.vm, flags.monte_carlo, !flags.sweep.empty())) {
       tools::OutputFolder study(flags.output_dir, kTool, folder_options);
-      planing_simulate::RunMonteCarlo(flags.monte_carlo, vessel, flags.vessel_path, request, study.staging());
+      const std::size_t files =
+          planing_simulate::RunMonteCarlo(flags.monte_carlo, vessel, flags.vessel_path, request, study.staging());
       study.Commit();
+      // After the commit, so that it names the folder the files are in (not the staging one).
+      tools::Progress("planing-simulate: wrote %s (%zu files)", flags.output_dir.c_str(), files);
       return 0;
     }
     const std::optional<Sweep> sweep = flags.sweep.empty() ? std::nullopt : std::optional<Sweep>(ParseSweep(flags, vessel));

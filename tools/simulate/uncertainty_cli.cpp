@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/options.hpp"
 #include "libsim/core/errors.hpp"
 #include "libsim/formats/table_io.hpp"
 #include "libsim/uncertainty/propagation.hpp"
@@ -120,7 +121,7 @@ bool MonteCarloRequested(const po::variables_map& vm, const MonteCarloFlags& fla
   return true;
 }
 
-void RunMonteCarlo(const MonteCarloFlags& flags, const libsim::Vessel& vessel, const std::string& vessel_path,
+std::size_t RunMonteCarlo(const MonteCarloFlags& flags, const libsim::Vessel& vessel, const std::string& vessel_path,
                    const libsim::ManoeuvreRequest& request, const std::string& output_dir) {
   libsim::UncertaintyStudy study;
   study.vessel = vessel;
@@ -157,15 +158,15 @@ void RunMonteCarlo(const MonteCarloFlags& flags, const libsim::Vessel& vessel, c
   if (!flags.shard.empty()) options.shard = libsim::ParseShard(flags.shard, "--shard");
   ProgressBar bar(flags.progress);
   options.progress = [&bar](long done, long total, long failed) { bar.Update(done, total, failed); };
-  std::fprintf(stderr, "planing-simulate: Monte Carlo study of %s, %ld samples of %zu uncertain parameters%s\n",
-               request.kind.c_str(), flags.samples, study.parameters.size(),
-               flags.shard.empty() ? "" : (", shard " + flags.shard).c_str());
+  planing::tools::Progress("planing-simulate: Monte Carlo study of %s, %ld samples of %zu uncertain parameters%s",
+                           request.kind.c_str(), flags.samples, study.parameters.size(),
+                           flags.shard.empty() ? "" : (", shard " + flags.shard).c_str());
   libsim::KeepFreedMemoryForReuse();
   const libsim::StudyResults results = libsim::RunUncertaintyStudy(study, options);
   const auto files = flags.shard.empty() ? libsim::StudyReportFiles(results) : libsim::ShardFiles(results);
   std::filesystem::create_directories(output_dir);
   for (const auto& f : files) libsim::WriteFileAtomically((std::filesystem::path(output_dir) / f.name).string(), f.content);
-  std::fprintf(stderr, "planing-simulate: wrote %s (%zu files)\n", output_dir.c_str(), files.size());
+  return files.size();
 }
 
 }  // namespace planing_simulate

@@ -3,6 +3,7 @@
 // engine (libsim/uncertainty/propagation.hpp) with a progress bar on stderr.
 
 #include <boost/program_options.hpp>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,7 +37,8 @@ inline constexpr int kMaxThreads = 1024;
 /// Runs the study on `vessel` (loaded from `vessel_path`) and writes its outputs into
 /// `output_dir`: the report (distribution.json, sensitivity.json, samples.csv,
 /// uncertainty.md, <run>_band.svg), or with --shard the shard's shard.json and tasks.bin.
-void RunMonteCarlo(const MonteCarloFlags& flags, const libsim::Vessel& vessel, const std::string& vessel_path,
+/// Returns how many files it wrote.
+std::size_t RunMonteCarlo(const MonteCarloFlags& flags, const libsim::Vessel& vessel, const std::string& vessel_path,
                    const libsim::ManoeuvreRequest& request, const std::string& output_dir);
 
 }  // namespace planing_simulate
